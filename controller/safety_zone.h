@@ -10,6 +10,9 @@
 //     1 direction:  any reached face stops the TCP completely;
 //     2 directions: on one face the velocity is projected onto the line n_ctrl × n_face (the
 //                   only direction in the control plane along the face); two faces stop it.
+// Overshoot: the filter acts on the position it is given, so a TCP that moves exactly as commanded
+// passes a face by at most one sample's travel, Ts·|dv|; each sample of command delay adds one
+// more (tests/controller/safety_zone_test.cc checks the first on 10^5 random samples).
 // Units: mm, s.
 
 #include <string>

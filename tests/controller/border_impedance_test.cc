@@ -3,11 +3,13 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "tests/controller/random_inputs.h"
 #include "tests/controller/validate_testing.h"
 
 namespace ltsim::controller {
@@ -269,6 +271,34 @@ TEST(BorderImpedanceParams, ValidateRequiresIntegerModesAndAFittingRegion) {
   EXPECT_EQ(rejected_key<Params>("delta", 150.0), "delta");  // wider than the zone
   EXPECT_EQ(rejected_key<Params>("mass", -1.0), "mass");     // the impedance's checks too
   EXPECT_EQ(rejected_key<Params>("D_mode", 2.0), "");
+}
+
+TEST(BorderImpedanceRandomized, NoVelocityOutThroughTheLimitWithRandomModes) {
+  // 10^5 samples of random F1, positions (±150 mm, so beyond the 5-200 mm limits too) and
+  // f_switch, with random modes and randomly scaled parameters: at or beyond the limit an
+  // axis's velocity never points further out.
+  std::mt19937_64 random{3};
+  for (int sequence = 0; sequence < kRandomSequences; ++sequence) {
+    BorderImpedanceParams params;
+    static_cast<ImpedanceParams&>(params) = randomly_scaled(&random, ImpedanceParams{});
+    params.limit = std::uniform_real_distribution<double>(5.0, 200.0)(random);
+    params.delta = params.limit * std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    params.D_mode = sequence % 3;
+    params.K_mode = (sequence / 3) % 2;
+    params.Dconst = std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    params.Kconst = std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    ASSERT_EQ(params.validate(), "");
+    BorderImpedance impedance{params};
+    expect_controller_invariants(
+        &impedance, params.dvmax, random_controller_inputs(&random, kRandomSequenceLength), sequence,
+        [&](const ControllerInput& input, const ControllerOutput& output, const ControllerOutput&) {
+          for (int i = 0; i < 3; ++i) {
+            if (std::abs(input.position_mm[i]) >= params.limit) {
+              ASSERT_LE(output.dv_mm_s[i] * input.position_mm[i], 0.0) << "axis " << i;
+            }
+          }
+        });
+  }
 }
 
 }  // namespace

@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
+
+#include "tests/controller/random_inputs.h"
 
 namespace ltsim::controller {
 namespace {
@@ -797,6 +800,50 @@ TEST(BranchName, EveryBranchHasAName) {
   EXPECT_STREQ(branch_name(Branch::kRestrictive), "restrictive");
   EXPECT_STREQ(branch_name(Branch::kBraking), "braking");
   EXPECT_STREQ(branch_name(Branch::kStopping), "stopping");
+}
+
+// ---- Randomized: 10^5 samples of random F1/F2/f_switch, thesis and randomly scaled parameters ----
+
+// Fmod's own guarantees whatever the forces: finite states, beta in [0, 1], and (limitdv, then
+// the clamp) while |F2| > F2_active the speed of an axis grows by at most Ts*max_dv_change per
+// sample; it may fall faster (braking, stops).
+void expect_fmod_invariants(const FmodParams& params, const std::vector<ControllerInput>& inputs,
+                            int sequence) {
+  ASSERT_EQ(params.validate(), "");
+  Fmod fmod{params};
+  const double max_growth = params.Ts * params.max_dv_change;
+  expect_controller_invariants(
+      &fmod, params.dvmax, inputs, sequence,
+      [&](const ControllerInput& input, const ControllerOutput& output, const ControllerOutput& previous) {
+        for (int i = 0; i < 3; ++i) {
+          SCOPED_TRACE(::testing::Message() << "axis " << i);
+          const FmodAxisState& state = fmod.state()[i];
+          ASSERT_TRUE(std::isfinite(state.filtF2) && std::isfinite(state.topdv) && std::isfinite(state.topF2));
+          ASSERT_GE(output.beta[i], 0.0);
+          ASSERT_LE(output.beta[i], 1.0);
+          if (!input.f_switch) {
+            ASSERT_EQ(output.branch[i], Branch::kOff);
+          }
+          if (input.f_switch && std::abs(input.F2_N[i]) > params.F2_active) {
+            ASSERT_LE(std::abs(output.dv_mm_s[i]), std::abs(previous.dv_mm_s[i]) + max_growth + 1e-12);
+          }
+        }
+      });
+}
+
+TEST(FmodRandomized, InvariantsHoldWithTheThesisParameters) {
+  std::mt19937_64 random{20261218};
+  for (int sequence = 0; sequence < kRandomSequences; ++sequence) {
+    expect_fmod_invariants(kThesis, random_controller_inputs(&random, kRandomSequenceLength), sequence);
+  }
+}
+
+TEST(FmodRandomized, InvariantsHoldWithRandomlyScaledParameters) {
+  std::mt19937_64 random{7};
+  for (int sequence = 0; sequence < kRandomSequences; ++sequence) {
+    const FmodParams params = randomly_scaled(&random, kThesis);
+    expect_fmod_invariants(params, random_controller_inputs(&random, kRandomSequenceLength), sequence);
+  }
 }
 
 }  // namespace

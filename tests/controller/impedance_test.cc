@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "tests/controller/random_inputs.h"
 #include "tests/controller/validate_testing.h"
 
 namespace ltsim::controller {
@@ -164,6 +166,18 @@ TEST(ImpedanceParams, ValidateNamesTheKey) {
   EXPECT_EQ(rejected_key<ImpedanceParams>("stiffness", std::nan("")), "stiffness");
   EXPECT_EQ(rejected_key<ImpedanceParams>("dvmax", 0.0), "dvmax");
   EXPECT_EQ(rejected_key<ImpedanceParams>("damping", 0.0), "");  // a pure mass is usable
+}
+
+TEST(ImpedanceRandomized, BoundedAndZeroWhileOffWithRandomParameters) {
+  // 10^5 samples of random F1 and f_switch on randomly scaled thesis parameters.
+  std::mt19937_64 random{42};
+  for (int sequence = 0; sequence < kRandomSequences; ++sequence) {
+    const ImpedanceParams params = randomly_scaled(&random, ImpedanceParams{});
+    ASSERT_EQ(params.validate(), "");
+    Impedance impedance{params};
+    expect_controller_invariants(&impedance, params.dvmax, random_controller_inputs(&random, kRandomSequenceLength),
+                                 sequence, [](const ControllerInput&, const ControllerOutput&, const ControllerOutput&) {});
+  }
 }
 
 }  // namespace

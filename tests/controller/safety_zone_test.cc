@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -11,6 +12,7 @@
 
 #include "controller/backtrack.h"
 #include "controller/impedance.h"
+#include "tests/controller/random_inputs.h"
 #include "tests/controller/validate_testing.h"
 
 namespace ltsim::controller {
@@ -442,6 +444,58 @@ TEST(SafetyZoneSimulation, FSwitchOffAndOnCentresANewZone) {
     }
   }
   EXPECT_NEAR(p.x(), 200.0, 0.4);  // on the second zone's face, one limit further
+}
+
+// ---- Randomized: 10^5 samples of random commands, zones, frames and controlled directions ----
+
+Eigen::Matrix3d random_rotation(std::mt19937_64* random) {
+  std::normal_distribution<double> normal;
+  const Eigen::Vector3d axis = Eigen::Vector3d(normal(*random), normal(*random), normal(*random)).normalized();
+  return rotation(std::uniform_real_distribution<double>(-180.0, 180.0)(*random), axis);
+}
+
+TEST(SafetyZoneRandomized, TheTcpNeverPassesAFaceByMoreThanOneSamplesTravel) {
+  // A TCP that moves exactly as the zone's output commands (no delay), driven by random
+  // velocities up to 150 mm/s (spikes 10x) with f_switch toggling: whatever the controlled
+  // directions, the rotations and the hysteresis, the zone stops it within one sample of a face.
+  std::mt19937_64 random{1812};
+  const std::vector<Eigen::Vector3d> ctrldirs{{1, 1, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+                                              {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};
+  for (int sequence = 0; sequence < kRandomSequences; ++sequence) {
+    SCOPED_TRACE(::testing::Message() << "sequence " << sequence);
+    const Eigen::Vector3d& ctrldir = ctrldirs[sequence % ctrldirs.size()];
+    SafetyZoneParams params = directions(ctrldir.x(), ctrldir.y(), ctrldir.z());
+    params.limit_mm = std::uniform_real_distribution<double>(5.0, 200.0)(random);
+    params.hyst_mm = std::uniform_real_distribution<double>(0.0, 5.0)(random);
+    ASSERT_EQ(params.validate(), "");
+    const Eigen::Matrix3d R_base_zone = random_rotation(&random);
+    const Eigen::Matrix3d R_base_tcp = random_rotation(&random);
+    const std::vector<ControllerInput> inputs = random_controller_inputs(&random, kRandomSequenceLength);
+    std::vector<RandomSignal> dv_tcp_mm_s;
+    for (int i = 0; i < 3; ++i) dv_tcp_mm_s.emplace_back(&random, 150.0, 0.2);
+    SafetyZone zone{params};
+    FSwitchAnchor anchor;
+    Eigen::Vector3d p_base_tcp_mm = Eigen::Vector3d::Zero();
+    std::vector<ZoneSample> trace;
+    for (const ControllerInput& controller_input : inputs) {
+      ASSERT_EQ(anchor.update(controller_input.f_switch, p_base_tcp_mm), StepResult::kOk);
+      SafetyZoneInput input;
+      input.f_switch = controller_input.f_switch;
+      for (int i = 0; i < 3; ++i) input.dv_tcp_mm_s[i] = dv_tcp_mm_s[i].next();
+      input.p_zone_tcp_base_mm = p_base_tcp_mm - anchor.zone_centre_base_mm();
+      input.R_base_zone = R_base_zone;
+      input.R_base_tcp = R_base_tcp;
+      SafetyZoneOutput output;
+      ASSERT_EQ(zone.step(input, &output), StepResult::kOk);
+      ASSERT_TRUE(output.dv_tcp_mm_s.allFinite());
+      if (!input.f_switch) {
+        ASSERT_EQ(output.dv_tcp_mm_s, Eigen::Vector3d::Zero());
+      }
+      trace.push_back({R_base_zone.transpose() * input.p_zone_tcp_base_mm, input.dv_tcp_mm_s, output});
+      p_base_tcp_mm += R_base_tcp * output.dv_tcp_mm_s * ImpedanceParams{}.Ts;
+    }
+    expect_stays_inside(trace, params);
+  }
 }
 
 }  // namespace
