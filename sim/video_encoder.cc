@@ -282,6 +282,10 @@ VideoEncoder::VideoEncoder(VideoSettings settings) : settings_(std::move(setting
                          "yuv420p",
                          "-crf",
                          std::to_string(settings_.crf),
+                         // The index (moov) before the frames (mdat): a browser plays the
+                         // video while it loads instead of after it.
+                         "-movflags",
+                         "+faststart",
                          "-f",
                          "mp4",
                          temporary_path_},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -50,6 +51,29 @@ std::map<std::string, std::string> probe(const std::string& path) {
   }
   if (pipe != nullptr) pclose(pipe);
   return entries;
+}
+
+// The types of an MP4 file's top-level boxes in file order (ISO/IEC 14496-12: a 32-bit big-endian
+// size, the 4-character type; size 1 means a 64-bit size follows).
+std::vector<std::string> top_level_boxes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> types;
+  unsigned char header[16];
+  while (in.read(reinterpret_cast<char*>(header), 8)) {
+    std::uint64_t size = 0;
+    for (int i = 0; i < 4; ++i) size = size << 8 | header[i];
+    types.emplace_back(reinterpret_cast<char*>(header) + 4, 4);
+    std::uint64_t header_size = 8;
+    if (size == 1) {
+      if (!in.read(reinterpret_cast<char*>(header + 8), 8)) break;
+      size = 0;
+      for (int i = 8; i < 16; ++i) size = size << 8 | header[i];
+      header_size = 16;
+    }
+    if (size < header_size) break;  // 0: the box runs to the end of the file
+    in.seekg(static_cast<std::streamoff>(size - header_size), std::ios::cur);
+  }
+  return types;
 }
 
 class VideoEncoderTest : public ::testing::Test {
@@ -112,6 +136,19 @@ TEST_F(VideoEncoderTest, EncodesH264Yuv420pWithEveryFrame) {
   EXPECT_EQ(stream.at("height"), "240");
   EXPECT_EQ(stream.at("nb_read_frames"), "30");
   EXPECT_EQ(folder_entries(), std::vector<std::string>{"run.mp4"});  // no temporaries left
+}
+
+TEST_F(VideoEncoderTest, IndexPrecedesTheFramesSoBrowsersStreamIt) {
+  const VideoSettings settings = mp4_settings();
+  VideoEncoder encoder(settings);
+  for (int frame = 0; frame < 10; ++frame) encoder.write_frame(moving_gradient(320, 240, frame));
+  encoder.finish();
+  const std::vector<std::string> boxes = top_level_boxes(settings.output_path);
+  const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
+  const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+  ASSERT_NE(moov, boxes.end());
+  ASSERT_NE(mdat, boxes.end());
+  EXPECT_LT(moov - boxes.begin(), mdat - boxes.begin());
 }
 
 TEST_F(VideoEncoderTest, OddFrameSizeIsRefusedBeforeAnythingRuns) {
