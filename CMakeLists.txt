@@ -29,3 +29,11 @@ add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(tests)
+
+# cmake --install: bin/ltsim and its data in share/ltsim, where ltsim looks for it beside its own
+# executable (sim/data_dirs.h). Fixed names, not GNUInstallDirs': the lookup depends on them.
+install(TARGETS ltsim RUNTIME DESTINATION bin)
+install(DIRECTORY scenes/ DESTINATION share/ltsim/scenes)
+install(DIRECTORY scenarios/ DESTINATION share/ltsim/scenarios)
+install(CODE "set(LTSIM_BASELINES_SOURCE_DIR \"${PROJECT_SOURCE_DIR}/tests/baselines\")")
+install(SCRIPT tools/install_baselines.cmake)

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <vector>
 
+#include "sim/data_dirs.h"
+
 namespace ltsim::sim {
 namespace {
 
@@ -122,6 +124,6 @@ RobotModelIndex index_robot_model(const mjModel* model, const std::string& label
   return index;
 }
 
-std::string default_scene_path() { return std::string(LTSIM_SCENES_DIR) + "/irb140.xml"; }
+std::string default_scene_path() { return (data_dirs().scenes / "irb140.xml").string(); }
 
 }  // namespace ltsim::sim

@@ -53,7 +53,7 @@ ModelPtr load_model_xml(const std::string& xml, const std::string& label = "inli
 // Throws ModelError listing every required name the model lacks; `label` names the model.
 RobotModelIndex index_robot_model(const mjModel* model, const std::string& label);
 
-// The scene shipped in scenes/.
+// The shipped scene, scenes/irb140.xml of the data folder (sim/data_dirs.h).
 std::string default_scene_path();
 
 }  // namespace ltsim::sim

@@ -29,3 +29,7 @@ endforeach()
 add_test(NAME regress
          COMMAND ltsim regress ${PROJECT_SOURCE_DIR}/tests/baselines -j 2 --junit ${PROJECT_BINARY_DIR}/regress_junit.xml)
 set_tests_properties(regress PROPERTIES PROCESSORS 2)
+
+# cmake --install gives a self-contained ltsim: run from the installed tree alone (README: "Install").
+add_test(NAME install
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
