@@ -1,5 +1,6 @@
 #pragma once
-// A numeric CSV file with a header row (a run's log.csv), read by column name. Bad input is an
+// A numeric CSV file with a header row (a run's log.csv), read by column name, and the RFC 4180
+// reading and writing of CSV fields that every CSV file of ltsim uses. Bad input is an
 // InputErrorException pointing at FILE:LINE:COL like every other loader. Same reading rules as
 // `ltsim replay`'s input: a UTF-8 byte order mark is skipped, blank lines are skipped, blanks
 // around fields are removed.
@@ -11,21 +12,40 @@
 
 namespace ltsim::tools {
 
-// One comma-separated field of a line with blanks around it removed.
+// CSV as RFC 4180 writes it: a field holding a comma, a double quote, a line end or blanks at
+// either end is quoted ("a ""b"", c"), everything else is written as it is.
+std::string csv_field(std::string_view text);
+
+// One comma-separated field of a line: blanks around it removed, a quoted field unquoted.
 struct CsvField {
-  std::string_view text;
+  std::string text;
   int column = 1;  // 1-based character column of the text (of the field when it is empty)
 };
-std::vector<CsvField> split_csv_line(std::string_view line);
+// An unterminated quote, or text after a closing quote, is an error at FILE:LINE:COL.
+std::vector<CsvField> split_csv_line(std::string_view line, const std::string& file = "",
+                                     int line_number = 0);
 
-// The lines of a CSV text after a UTF-8 byte order mark (spreadsheets write one), each without
-// its line end (\n or \r\n), numbered from 1.
+// The records of a CSV text after a UTF-8 byte order mark (spreadsheets write one), each without
+// its line end (\n or \r\n), numbered by the line it starts on; a quoted field may hold line ends.
 struct CsvLine {
   int number = 1;
   std::string_view text;
   bool blank() const;  // nothing but blanks
 };
 std::vector<CsvLine> csv_lines(std::string_view text);
+
+// A CSV text's header and rows as text, every row with the header's number of fields (else an
+// error at the first missing or extra field); blank lines are skipped. The header's names must be
+// non-empty and distinct.
+struct CsvRow {
+  int line = 0;
+  std::vector<CsvField> fields;
+};
+struct CsvText {
+  std::vector<std::string> names;
+  std::vector<CsvRow> rows;
+};
+CsvText parse_csv_text(std::string_view text, const std::string& file);
 
 class CsvTable {
  public:

@@ -193,13 +193,13 @@ std::vector<ReplayRow> parse_replay_csv(std::string_view text, const std::string
     if (line_number == 1) {
       if (blank)
         fail(file, 1, 1, "", "the first line must be the header " + joined(replay_input_columns()));
-      const std::vector<CsvField> fields = split_csv_line(line);
+      const std::vector<CsvField> fields = split_csv_line(line, file, 1);
       header_size = fields.size();
       index_of = parse_header(fields, file);
       continue;
     }
     if (blank) continue;
-    const std::vector<CsvField> fields = split_csv_line(line);
+    const std::vector<CsvField> fields = split_csv_line(line, file, line_number);
     const ReplayRow row = parse_row(fields, header_size, index_of, line.size(), line_number, file);
     if (!rows.empty()) {
       const double previous = rows.back().t_s;

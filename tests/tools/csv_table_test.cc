@@ -76,5 +76,40 @@ TEST(CsvTableTest, MissingFileIsNamed) {
   }
 }
 
+
+// RFC 4180: a field with a comma, a quote or a line end is quoted, a quote inside it doubled.
+TEST(CsvQuoting, FieldsAreQuotedOnlyWhenTheyNeedIt) {
+  EXPECT_EQ(csv_field("plain_name=1.5"), "plain_name=1.5");
+  EXPECT_EQ(csv_field(""), "");
+  EXPECT_EQ(csv_field("a, b"), "\"a, b\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csv_field(" padded"), "\" padded\"");  // blanks around an unquoted field are not kept
+}
+
+TEST(CsvQuoting, QuotedFieldsReadBackAsWritten) {
+  const std::vector<std::string> texts{"a, b", "say \"hi\"", "two\r\nlines", " padded ", "", "x"};
+  std::string header, row;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    header += (i ? "," : "") + std::string(1, static_cast<char>('a' + i));
+    row += (i ? "," : "") + csv_field(texts[i]);
+  }
+  const CsvText csv = parse_csv_text(header + "\n" + row + "\nnext,1,2,3,4,5\n", "t.csv");
+  ASSERT_EQ(csv.rows.size(), 2u);
+  for (std::size_t i = 0; i < texts.size(); ++i) EXPECT_EQ(csv.rows[0].fields[i].text, texts[i]) << i;
+  EXPECT_EQ(csv.rows[0].line, 2);
+  EXPECT_EQ(csv.rows[1].line, 4);  // the quoted line end counts as a line
+  EXPECT_EQ(csv.rows[1].fields[0].text, "next");
+}
+
+TEST(CsvQuoting, BadQuotingIsAnErrorAtItsLineAndColumn) {
+  EXPECT_EQ(error_of("a,b\n1,\"open\n"), "log.csv:2:3: error: quoted field has no closing quote");
+  EXPECT_EQ(error_of("a,b\n1,\"x\"y\n"),
+            "log.csv:2:6: error: text after a quoted field's closing quote (a quote inside a quoted field is "
+            "written twice)");
+  // A quoted number is a number.
+  EXPECT_EQ(CsvTable::parse("a\n\"1.5\"\n", "log.csv").column("a"), std::vector<double>{1.5});
+}
+
 }  // namespace
 }  // namespace ltsim::tools
