@@ -1,5 +1,6 @@
 #include "tools/batch.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -8,6 +9,7 @@
 
 #include "sim/robot_model.h"
 #include "tools/results.h"
+#include "tools/sweep.h"
 
 namespace ltsim::tools {
 
@@ -105,7 +107,7 @@ std::vector<RunResult> run_batch(const std::vector<Scenario>& scenarios,
           if (options.write_files) write_run_folder(options.output_dir, result);
         }
       } catch (const std::exception& e) {
-        result.name = scenario.name;
+        result = result_of(scenario);
         result.failed = true;
         result.failure_reason = e.what();
       }
@@ -121,15 +123,83 @@ std::vector<RunResult> run_batch(const std::vector<Scenario>& scenarios,
   return results;
 }
 
+namespace {
+
+// The swept values as right-aligned table columns, headed by each key's last key (the whole path
+// when two swept keys share their last key).
+class SweptColumns {
+ public:
+  template <class T>
+  explicit SweptColumns(const std::vector<T>& items) : keys_(swept_keys(items)) {
+    const auto last_key = [](const std::string& path) { return path.substr(path.rfind('.') + 1); };
+    for (const std::string& key : keys_) {
+      const bool shared = std::count_if(keys_.begin(), keys_.end(), [&](const std::string& other) {
+                            return last_key(other) == last_key(key);
+                          }) > 1;
+      headers_.push_back(shared ? key : last_key(key));
+      std::size_t width = headers_.back().size();
+      for (const T& item : items) width = std::max(width, swept_value(item.sweep_point, key).size());
+      widths_.push_back(width);
+    }
+  }
+
+  std::string header() const { return cells(headers_); }
+  std::string cells(const SweepPoint& point) const {
+    std::vector<std::string> values;
+    for (const std::string& key : keys_) values.push_back(swept_value(point, key));
+    return cells(values);
+  }
+
+ private:
+  std::string cells(const std::vector<std::string>& texts) const {
+    std::string out;
+    for (std::size_t k = 0; k < texts.size(); ++k) {
+      out += " " + std::string(widths_[k] - texts[k].size(), ' ') + texts[k];
+    }
+    return out;
+  }
+
+  std::vector<std::string> keys_;
+  std::vector<std::string> headers_;
+  std::vector<std::size_t> widths_;
+};
+
+// A sweep variant's name without the swept values that its columns show.
+std::string without_swept_values(const std::string& name, const SweepPoint& point) {
+  const std::string suffix = variant_name("", point);
+  const bool variant = !point.empty() && name.size() > suffix.size() &&
+                       name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return variant ? name.substr(0, name.size() - suffix.size()) : name;
+}
+
+}  // namespace
+
+std::string variants_table(const std::vector<Scenario>& scenarios) {
+  const SweptColumns swept(scenarios);
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-44s %7s%s  %s\n", "scenario", "variant", swept.header().c_str(), "file");
+  std::string out = line;
+  for (const Scenario& s : scenarios) {
+    const std::string variant = std::to_string(s.variant_index) + "/" + std::to_string(s.variant_count);
+    std::snprintf(line, sizeof(line), "%-44s %7s%s  %s\n", without_swept_values(s.name, s.sweep_point).c_str(),
+                  variant.c_str(), swept.cells(s.sweep_point).c_str(), s.source_file.c_str());
+    out += line;
+  }
+  return out;
+}
+
 std::string results_table(const std::vector<RunResult>& results) {
+  // A sweep variant is shown by its file's name and its swept values in their own columns.
+  const SweptColumns swept(results);
   std::string out;
-  char line[512];
-  std::snprintf(line, sizeof(line), "%-44s %-13s %10s %10s %9s %7s %9s %8s\n", "scenario", "status", "peak_F2_N",
-                "final_F2_N", "max_pen", "losses", "zone_exc", "wall_s");
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-44s%s %-13s %10s %10s %9s %7s %9s %8s\n", "scenario", swept.header().c_str(),
+                "status", "peak_F2_N", "final_F2_N", "max_pen", "losses", "zone_exc", "wall_s");
   out += line;
   for (const RunResult& r : results) {
     const auto figure = [&r](const char* name) { return r.figures.count(name) ? r.figures.at(name) : 0.0; };
-    std::snprintf(line, sizeof(line), "%-44s %-13s %10.2f %10.2f %9.3f %7.0f %9.3f %8.2f\n", r.name.c_str(),
+    std::snprintf(line, sizeof(line), "%-44s%s %-13s %10.2f %10.2f %9.3f %7.0f %9.3f %8.2f\n",
+                  without_swept_values(r.name, r.sweep_point).c_str(), swept.cells(r.sweep_point).c_str(),
                   run_status(r).c_str(), figure("peak_F2_N"), figure("final_F2_N"), figure("max_penetration_mm"),
                   figure("contact_losses"), figure("max_zone_excess_mm"), figure("wall_s"));
     out += line;

@@ -44,7 +44,12 @@ std::vector<RunResult> run_batch(const std::vector<Scenario>& scenarios,
                                  const std::map<std::string, sim::ModelPtr>& scenes, const BatchOptions& options,
                                  std::ostream& progress, bool progress_is_terminal);
 
-// The readable table printed after a batch.
+// The readable table printed after a batch: a sweep variant as its file's name with the swept
+// values in columns.
 std::string results_table(const std::vector<RunResult>& results);
+
+// `batch --list`: each variant's name (as in results_table), variant index / count, swept values
+// and scenario file.
+std::string variants_table(const std::vector<Scenario>& scenarios);
 
 }  // namespace ltsim::tools

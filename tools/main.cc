@@ -1,10 +1,12 @@
 #include <iostream>
 
 #include "tools/commands.h"
+#include "tools/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ltsim: a physics-simulated testbed for two-sensor lead-through programming"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", ltsim::tools::version_text());
   int exit_code = ltsim::tools::kExitOk;
   ltsim::tools::add_run_command(app, &exit_code);
   ltsim::tools::add_batch_command(app, &exit_code);

@@ -1,11 +1,15 @@
 #include "tools/results.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <unistd.h>
+
+#include "tools/csv_table.h"
+#include "tools/version.h"
 
 namespace ltsim::tools {
 namespace {
@@ -29,6 +33,8 @@ std::string number(double value) {
   return out;
 }
 
+}  // namespace
+
 std::string json_string(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
@@ -46,8 +52,6 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
-}  // namespace
-
 std::string run_status(const RunResult& result) {
   if (result.failed) return "failed";
   return result.expectations_pass() ? "ok" : "expect_failed";
@@ -57,6 +61,15 @@ std::string summary_json(const RunResult& result) {
   std::string out = "{\n  \"name\": " + json_string(result.name) + ",\n";
   out += "  \"status\": " + json_string(run_status(result)) + ",\n";
   if (result.failed) out += "  \"failure_reason\": " + json_string(result.failure_reason) + ",\n";
+  // What made this result: enough to find the scenario and build it again.
+  const BuildInfo& build = build_info();
+  out += "  \"provenance\": {\n";
+  out += "    \"ltsim_version\": " + json_string(build.ltsim_version) + ",\n";
+  out += "    \"git_commit\": " + json_string(build.git_commit) + ",\n";
+  out += "    \"mujoco_version\": " + json_string(build.mujoco_version) + ",\n";
+  out += "    \"scenario_file\": " + json_string(result.scenario_file) + ",\n";
+  // "scenario_sha256" goes here: the file's SHA-256 from issue 13's branch (h_io), at its merge.
+  out += "    \"variant_index\": " + std::to_string(result.variant_index) + "\n  },\n";
   // Figures in the documented order.
   for (const std::string& figure : summary_figure_names()) {
     out += "  " + json_string(figure) + ": " + number(result.figures.at(figure)) + ",\n";
@@ -89,21 +102,31 @@ std::string log_csv(const RunResult& result) {
   return out;
 }
 
-std::string results_csv(const std::vector<RunResult>& results) {
-  std::string out = "name,status";
+std::string swept_value(const SweepPoint& point, const std::string& key_path) {
+  for (const auto& [key, value] : point) {
+    if (key != key_path) continue;
+    double parsed = 0.0;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed);
+    const bool is_number = error == std::errc() && end == value.data() + value.size() && !value.empty();
+    return is_number ? number(parsed) : csv_field(value);
+  }
+  return "";
+}
+
+std::string results_csv(const std::vector<RunResult>& results, const std::vector<std::string>& keys) {
+  std::string out = "name,status,scenario_file,variant_index";
+  for (const std::string& key : keys) out += "," + csv_field(key);
   for (const std::string& figure : summary_figure_names()) out += "," + figure;
   out += ",failure_reason\n";
   for (const RunResult& result : results) {
-    out += result.name + "," + run_status(result);
+    out += csv_field(result.name) + "," + run_status(result) + "," + csv_field(result.scenario_file) + "," +
+           std::to_string(result.variant_index);
+    for (const std::string& key : keys) out += "," + swept_value(result.sweep_point, key);
     for (const std::string& figure : summary_figure_names()) {
       const auto it = result.figures.find(figure);
       out += "," + (it == result.figures.end() ? std::string() : number(it->second));
     }
-    std::string reason = result.failure_reason;
-    for (char& c : reason) {
-      if (c == ',' || c == '\n' || c == '"') c = ' ';
-    }
-    out += "," + reason + "\n";
+    out += "," + csv_field(result.failure_reason) + "\n";
   }
   return out;
 }

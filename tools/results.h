@@ -3,8 +3,10 @@
 // temporary name first and is renamed into place; a scenario's folder DIR/NAME appears whole.
 //   DIR/NAME/log.csv       one row per control sample (runner.h: log_columns())
 //   DIR/NAME/summary.json  the summary figures, status and each expect bound with pass/fail
-//   DIR/results.csv        one row per scenario of a batch
+//   DIR/results.csv        one row per scenario of a batch: its origin (scenario_file,
+//                          variant_index), one column per swept key, the figures (RFC 4180)
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,9 +19,30 @@ namespace ltsim::tools {
 // "ok", "failed" (the run went wrong) or "expect_failed" (an expect bound does not hold).
 std::string run_status(const RunResult& result);
 
+// A JSON string literal of `text`.
+std::string json_string(const std::string& text);
+
 std::string summary_json(const RunResult& result);
 std::string log_csv(const RunResult& result);
-std::string results_csv(const std::vector<RunResult>& results);
+// `swept_keys`: the columns of swept values, those of the whole batch so that its shards' files
+// have the same columns; a result that does not sweep a key has an empty cell.
+std::string results_csv(const std::vector<RunResult>& results, const std::vector<std::string>& swept_keys);
+
+// The key paths that scenarios or results (anything with a sweep_point) sweep, in order of first
+// appearance.
+template <class T>
+std::vector<std::string> swept_keys(const std::vector<T>& items) {
+  std::vector<std::string> keys;
+  for (const T& item : items) {
+    for (const auto& entry : item.sweep_point) {
+      if (std::find(keys.begin(), keys.end(), entry.first) == keys.end()) keys.push_back(entry.first);
+    }
+  }
+  return keys;
+}
+// A variant's value of a swept key as results.csv writes it: a number in ltsim's number format,
+// a word as it is; "" when the variant does not sweep the key.
+std::string swept_value(const SweepPoint& point, const std::string& key_path);
 
 using sim::write_file_atomically;
 // DIR/NAME with log.csv (when the run kept one) and summary.json, replacing an older DIR/NAME.

@@ -13,6 +13,7 @@
 #include "tools/batch.h"
 #include "tools/batch_review.h"
 #include "tools/commands.h"
+#include "tools/merge.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -21,10 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Files and folders of *.yaml (sorted, not recursive), expanded over their sweeps and sharded.
-// Bad files are reported on stderr and left out; *had_bad_input tells.
-std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, const std::optional<Shard>& shard,
-                                        bool* had_bad_input) {
+// Files and folders of *.yaml (sorted, not recursive), expanded over their sweeps: the whole
+// batch before sharding. Bad files are reported on stderr and left out; *had_bad_input tells.
+std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, bool* had_bad_input) {
   std::vector<std::string> files;
   for (const std::string& path : paths) {
     if (fs::is_directory(path)) {
@@ -62,7 +62,6 @@ std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, c
     }
     scenarios = std::move(unique);
   }
-  if (shard) scenarios = select_shard(scenarios, *shard);
   return scenarios;
 }
 
@@ -74,6 +73,7 @@ struct BatchCommandOptions {
   bool no_log = false;
   int log_every = 1;
   BatchReview review;  // batch only
+  bool list = false;   // batch only: print the variants, run nothing
 };
 
 int run_scenarios(const BatchCommandOptions& o) {
@@ -91,9 +91,14 @@ int run_scenarios(const BatchCommandOptions& o) {
     return kExitBadInput;
   }
   bool had_bad_input = false;
-  const std::vector<Scenario> scenarios = collect_scenarios(o.paths, shard, &had_bad_input);
+  const std::vector<Scenario> batch = collect_scenarios(o.paths, &had_bad_input);
+  const std::vector<Scenario> scenarios = shard ? select_shard(batch, *shard) : batch;
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
+  if (o.list) {
+    std::cout << variants_table(scenarios);
+    return had_bad_input ? kExitBadInput : kExitOk;
+  }
   BatchOptions options;
   options.jobs = jobs_or_default(o.jobs);
   options.output_dir = o.output_dir;
@@ -114,7 +119,10 @@ int run_scenarios(const BatchCommandOptions& o) {
       run_batch(scenarios, *scenes, options, std::cerr, ::isatty(STDERR_FILENO) != 0);
   try {
     fs::create_directories(options.output_dir);
-    write_file_atomically(options.output_dir / "results.csv", results_csv(results));
+    // batch.json first: a results.csv without it is an unfinished shard to `ltsim merge`.
+    const std::string shard_text = shard ? o.shard : "1/1";
+    write_file_atomically(options.output_dir / "batch.json", batch_json(batch_manifest(batch, shard_text)));
+    write_file_atomically(options.output_dir / "results.csv", results_csv(results, swept_keys(batch)));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitBadInput;
@@ -158,39 +166,51 @@ void add_batch_command(CLI::App& app, int* exit_code) {
                   "also render DIR/NAME/video.mp4 for each scenario marked video: true (like ltsim render)");
   batch->add_flag("--plots", options->review.plots,
                   "also draw DIR/NAME/main.png and control.png for each scenario (like ltsim plot)");
+  batch->add_flag("--list,--dry-run", options->list,
+                  "expand and check every variant (of the shard) and list them; run and write nothing");
   batch->callback([options, exit_code]() { *exit_code = run_scenarios(*options); });
 }
 
 void add_merge_command(CLI::App& app, int* exit_code) {
   auto inputs = std::make_shared<std::vector<std::string>>();
   auto output = std::make_shared<std::string>();
-  CLI::App* merge = app.add_subcommand("merge", "join the results.csv files of shards into one");
-  merge->add_option("CSV", *inputs, "results.csv files")->required();
+  auto allow_partial = std::make_shared<bool>(false);
+  CLI::App* merge = app.add_subcommand(
+      "merge", "join the results.csv files of a batch's shards into one, checking that each variant is there once");
+  merge->add_option("CSV", *inputs, "results.csv files, each with its batch.json beside it")->required();
   merge->add_option("-o,--output", *output, "merged results.csv")->required();
-  merge->callback([inputs, output, exit_code]() {
-    std::string header, body;
+  merge->add_flag("--allow-partial", *allow_partial,
+                  "merge an incomplete or overlapping set (warning on stderr; a duplicate's first row is kept)");
+  merge->callback([inputs, output, allow_partial, exit_code]() {
+    std::vector<MergeInput> shards;
+    std::vector<InputError> errors;
     for (const std::string& input : *inputs) {
-      std::ifstream in(input);
-      if (!in) {
-        std::cerr << input << ": cannot read\n";
-        *exit_code = kExitBadInput;
-        return;
-      }
-      std::string line;
-      std::getline(in, line);
-      if (header.empty()) {
-        header = line;
-      } else if (line != header) {
-        std::cerr << input << ":1:1: error: header differs from " << inputs->front() << "'s\n";
-        *exit_code = kExitBadInput;
-        return;
-      }
-      while (std::getline(in, line)) {
-        if (!line.empty()) body += line + "\n";
+      const fs::path manifest_path = fs::path(input).parent_path() / "batch.json";
+      Loaded<BatchManifest> manifest = load_batch_json(manifest_path.string());
+      if (manifest.ok()) {
+        shards.push_back({input, std::move(*manifest.value)});
+      } else {
+        errors.insert(errors.end(), manifest.errors.begin(), manifest.errors.end());
       }
     }
+    MergeResult merged;
+    if (errors.empty()) {
+      merged = merge_results(shards, *allow_partial);
+      errors = merged.errors;
+    }
+    for (const InputError& gap : merged.gaps) {
+      std::cerr << gap.file << (*allow_partial ? ": warning: " : ": error: ") << gap.message << '\n';
+    }
+    if (!merged.csv) {
+      for (const InputError& error : errors) std::cerr << error.format() << '\n';
+      std::cerr << "nothing written";
+      if (errors.empty()) std::cerr << "; --allow-partial merges an incomplete or overlapping set";
+      std::cerr << '\n';
+      *exit_code = kExitBadInput;
+      return;
+    }
     try {
-      write_file_atomically(*output, header + "\n" + body);
+      write_file_atomically(*output, *merged.csv);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';
       *exit_code = kExitBadInput;

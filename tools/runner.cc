@@ -143,10 +143,18 @@ std::unique_ptr<sim::RobotCell> make_robot_cell(const Scenario& scenario, const 
   return cell;
 }
 
-RunResult run_scenario(const Scenario& scenario, const mjModel* model, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
+RunResult result_of(const Scenario& scenario) {
   RunResult result;
   result.name = scenario.name;
+  result.scenario_file = scenario.source_file;
+  result.variant_index = scenario.variant_index;
+  result.sweep_point = scenario.sweep_point;
+  return result;
+}
+
+RunResult run_scenario(const Scenario& scenario, const mjModel* model, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result = result_of(scenario);
 
   const std::unique_ptr<sim::RobotCell> owned_cell = make_robot_cell(scenario, model);
   sim::RobotCell& cell = *owned_cell;

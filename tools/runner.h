@@ -37,6 +37,10 @@ struct ExpectResult {
 
 struct RunResult {
   std::string name;
+  // The scenario's origin (Scenario's fields of the same names), for results.csv and summary.json.
+  std::string scenario_file;
+  std::size_t variant_index = 0;
+  SweepPoint sweep_point;
   bool failed = false;  // the run went wrong (NaN, solver blow-up): no figures are results
   std::string failure_reason;
   std::map<std::string, double> figures;  // summary_figure_names()
@@ -55,6 +59,9 @@ std::array<double, sim::kArmJointCount> q0_rad(const Robot& robot);
 // scene the scenario names: the MuJoCo world copies it; the rigid cell takes its start pose from
 // it (sim::arm_pose_at).
 std::unique_ptr<sim::RobotCell> make_robot_cell(const Scenario& scenario, const mjModel* model);
+
+// A result with the scenario's name and origin and nothing run yet.
+RunResult result_of(const Scenario& scenario);
 
 // The model is the scene the scenario names, loaded once and shared read-only.
 RunResult run_scenario(const Scenario& scenario, const mjModel* model, const RunOptions& options = {});

@@ -208,6 +208,10 @@ struct Scenario {
   // For a sweep variant: the file's own name and the values applied. Empty otherwise.
   std::string base_name;
   SweepPoint sweep_point;
+  // The variant's position in its file's grid (sweep.h), and the grid's size; 0 of 1 without a
+  // sweep. `ltsim merge` checks a batch's shards by them.
+  std::size_t variant_index = 0;
+  std::size_t variant_count = 1;
 };
 
 }  // namespace ltsim::tools

@@ -156,6 +156,8 @@ Loaded<std::vector<Scenario>> expand_sweep(const Scenario& scenario) {
     if (!variant.ok()) continue;
     variant.value->base_name = scenario.name;
     variant.value->sweep_point = std::move(point);
+    variant.value->variant_index = index;
+    variant.value->variant_count = count;
     variants.push_back(std::move(*variant.value));
   }
   if (!errors.empty()) {

@@ -1,7 +1,12 @@
 // ltsim run / batch / merge, run as the user runs them.
 
+#include <mujoco/mujoco.h>
+
+#include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -111,19 +116,145 @@ TEST(BatchCommand, ResultsDoNotDependOnTheNumberOfWorkers) {
   }
 }
 
-TEST(BatchCommand, ShardsPartitionASweepAndMergeJoinsThem) {
-  TemporaryFolder folder("shard");
-  write_text(folder.path() / "s.yaml", crash_yaml("s", "sweep: {operator.F1_scale: [0.5, 1, 1.5]}\n"));
-  const std::string file = (folder.path() / "s.yaml").string();
-  ASSERT_EQ(run_ltsim("batch " + file + " --shard 1/2 -o " + (folder.path() / "k1").string()).exit_code, 0);
-  ASSERT_EQ(run_ltsim("batch " + file + " --shard 2/2 -o " + (folder.path() / "k2").string()).exit_code, 0);
-  const auto merged = run_ltsim("merge " + (folder.path() / "k1" / "results.csv").string() + " " +
-                                (folder.path() / "k2" / "results.csv").string() + " -o " +
-                                (folder.path() / "all.csv").string());
+// results.csv with the columns that measure the machine (wall_s, realtime_factor) emptied: the
+// rest of a run's row does not depend on when or where it ran.
+std::string without_timing(const std::string& csv) {
+  std::stringstream lines(csv);
+  std::string line, out;
+  std::vector<bool> timing;  // by column, from the header
+  for (bool header = true; std::getline(lines, line); header = false) {
+    std::vector<std::string> fields;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) fields.push_back(cell);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (header) timing.push_back(fields[i] == "wall_s" || fields[i] == "realtime_factor");
+      out += (i ? "," : "") + (!header && timing.at(i) ? std::string("-") : fields[i]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+class ShardedSweep : public ::testing::Test {
+ protected:
+  ShardedSweep() : folder_("shard") {
+    // 3 x 2 = 6 variants; shard K of 3 runs variants K-1 and K+2.
+    write_text(folder_.path() / "s.yaml",
+               crash_yaml("s", "sweep: {operator.F1_scale: [0.5, 1, 1.5], timing.delay_samples: [1, 2]}\n"));
+  }
+  std::string file() const { return (folder_.path() / "s.yaml").string(); }
+  std::string out(const std::string& name) const { return (folder_.path() / name).string(); }
+  std::string csv(const std::string& name) const { return out(name) + "/results.csv"; }
+  TemporaryFolder folder_;
+};
+
+TEST_F(ShardedSweep, ResultsHaveTheSweptKeysAsColumnsAndMergeChecksTheShards) {
+  const auto whole = run_ltsim("batch " + file() + " -j 2 -o " + out("whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const std::string table = read_text(csv("whole"));
+  EXPECT_EQ(table.rfind("name,status,scenario_file,variant_index,operator.F1_scale,timing.delay_samples,", 0), 0u)
+      << table;
+  // Variant 3 is the second F1_scale with the second delay; numbers as numbers.
+  EXPECT_NE(table.find("\ns__operator.F1_scale=1__timing.delay_samples=2,ok," + file() + ",3,1,2,"),
+            std::string::npos)
+      << table;
+  // The printed table: the file's name and the swept values in columns named by their last key.
+  // Variant 3's row: "s" in the 44-character scenario column, then 1 and 2 right-aligned under
+  // "F1_scale" and "delay_samples".
+  EXPECT_NE(whole.output.find("\nscenario" + std::string(36, ' ') + " F1_scale delay_samples status"),
+            std::string::npos)
+      << whole.output;
+  EXPECT_NE(whole.output.find("\ns" + std::string(43, ' ') + std::string(8, ' ') + "1" + std::string(13, ' ') +
+                              "2 ok "),
+            std::string::npos)
+      << whole.output;
+
+  for (const char* k : {"1", "2", "3"}) {
+    const auto shard = run_ltsim("batch " + file() + " --shard " + k + "/3 -j 1 -o " + out(std::string("k") + k));
+    ASSERT_EQ(shard.exit_code, 0) << shard.output;
+  }
+  // In any order, the shards give the unsharded table.
+  auto merged = run_ltsim("merge " + csv("k3") + " " + csv("k1") + " " + csv("k2") + " -o " + out("all.csv"));
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
-  const std::string all = read_text(folder.path() / "all.csv");
-  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 1 + 3) << all;
-  EXPECT_EQ(run_ltsim("batch " + file + " --shard 3/2").exit_code, 2);
+  EXPECT_EQ(without_timing(read_text(out("all.csv"))), without_timing(table));
+
+  // Two of three: refused, naming what shard 3 held; nothing written.
+  merged = run_ltsim("merge " + csv("k1") + " " + csv("k2") + " -o " + out("partial.csv"));
+  EXPECT_EQ(merged.exit_code, 2) << merged.output;
+  EXPECT_NE(merged.output.find(file() + ": error: missing variant indices 2, 5 of 6"), std::string::npos)
+      << merged.output;
+  EXPECT_NE(merged.output.find("--allow-partial"), std::string::npos) << merged.output;
+  EXPECT_FALSE(std::filesystem::exists(out("partial.csv")));
+  merged = run_ltsim("merge " + csv("k1") + " " + csv("k2") + " --allow-partial -o " + out("partial.csv"));
+  EXPECT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_NE(merged.output.find(file() + ": warning: missing variant indices 2, 5 of 6"), std::string::npos)
+      << merged.output;
+  const std::string partial = read_text(out("partial.csv"));
+  EXPECT_EQ(std::count(partial.begin(), partial.end(), '\n'), 1 + 4) << partial;
+
+  // The same file twice: duplicates.
+  merged = run_ltsim("merge " + csv("whole") + " " + csv("whole") + " -o " + out("twice.csv"));
+  EXPECT_EQ(merged.exit_code, 2) << merged.output;
+  EXPECT_NE(merged.output.find(file() + ": error: duplicate variant indices 0-5 of 6"), std::string::npos)
+      << merged.output;
+  EXPECT_FALSE(std::filesystem::exists(out("twice.csv")));
+}
+
+TEST_F(ShardedSweep, ListShowsEveryVariantAndRunsNothing) {
+  auto listed = run_ltsim("batch " + file() + " --list -o " + out("listed"));
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_FALSE(std::filesystem::exists(out("listed")));
+  for (int v = 0; v < 6; ++v) {
+    EXPECT_NE(listed.output.find(" " + std::to_string(v) + "/6 "), std::string::npos) << v << "\n" << listed.output;
+  }
+  listed = run_ltsim("batch " + file() + " --shard 2/3 --dry-run");
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_NE(listed.output.find(" 1/6 "), std::string::npos) << listed.output;
+  EXPECT_NE(listed.output.find(" 4/6 "), std::string::npos) << listed.output;
+  EXPECT_EQ(listed.output.find(" 0/6 "), std::string::npos) << listed.output;
+
+  // A variant that is bad input is bad input in a listing too.
+  write_text(folder_.path() / "bad.yaml", crash_yaml("bad", "sweep: {timing.delay_samples: [1, 999]}\n"));
+  listed = run_ltsim("batch " + (folder_.path() / "bad.yaml").string() + " --list");
+  EXPECT_EQ(listed.exit_code, 2) << listed.output;
+  EXPECT_NE(listed.output.find("bad.yaml:"), std::string::npos) << listed.output;
+}
+
+TEST(Provenance, SummarySaysWhatMadeItAndVersionAgrees) {
+  TemporaryFolder folder("provenance");
+  write_text(folder.path() / "crash.yaml", crash_yaml("crash"));
+  ASSERT_EQ(run_ltsim("run " + (folder.path() / "crash.yaml").string() + " --no-log -o " +
+                      (folder.path() / "out").string())
+                .exit_code,
+            0);
+  const std::string summary = read_text(folder.path() / "out" / "crash" / "summary.json");
+  const auto version = run_ltsim("--version");
+  ASSERT_EQ(version.exit_code, 0) << version.output;
+  // ltsim VERSION / git commit COMMIT / MuJoCo VERSION (...) / data FOLDER (ORIGIN)
+  std::stringstream lines(version.output);
+  std::string ltsim_line, commit_line, mujoco_line, data_line;
+  std::getline(lines, ltsim_line);
+  std::getline(lines, commit_line);
+  std::getline(lines, mujoco_line);
+  std::getline(lines, data_line);
+  ASSERT_EQ(ltsim_line.rfind("ltsim ", 0), 0u) << version.output;
+  ASSERT_EQ(commit_line.rfind("git commit ", 0), 0u) << version.output;
+  ASSERT_EQ(mujoco_line.rfind("MuJoCo " + std::string(mj_versionString()) + " ", 0), 0u) << version.output;
+  EXPECT_EQ(data_line, "data " + std::string(LTSIM_SOURCE_DIR) + " (source tree)") << version.output;
+  EXPECT_NE(summary.find("\"ltsim_version\": \"" + ltsim_line.substr(6) + "\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"git_commit\": \"" + commit_line.substr(11) + "\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"mujoco_version\": \"" + std::string(mj_versionString()) + "\""), std::string::npos);
+  EXPECT_NE(summary.find("\"scenario_file\": \"" + (folder.path() / "crash.yaml").string() + "\""),
+            std::string::npos)
+      << summary;
+  // The commit is the source tree's (ltsim is built from it), or "unknown" outside git.
+  const std::string has_head = "git -C " + std::string(LTSIM_SOURCE_DIR) + " rev-parse -q HEAD > /dev/null 2>&1";
+  if (std::system(has_head.c_str()) == 0) {
+    EXPECT_NE(commit_line.substr(11), "unknown");
+  } else {
+    EXPECT_EQ(commit_line, "git commit unknown");
+  }
 }
 
 }  // namespace
