@@ -529,6 +529,22 @@ std::string summary_text(const RegressSummary& summary) {
   return text;
 }
 
+namespace {
+
+// A run's testcases: one per figure, or one named "run" for a run without baseline figures.
+struct JunitFigureCase {
+  std::string name;
+  const FigureComparison* figure = nullptr;  // null for "run"
+};
+std::vector<JunitFigureCase> figure_cases(const JunitCase& c) {
+  if (c.figures.empty()) return {{"run", nullptr}};
+  std::vector<JunitFigureCase> cases;
+  for (const FigureComparison& f : c.figures) cases.push_back({f.figure, &f});
+  return cases;
+}
+
+}  // namespace
+
 std::string junit_xml(const std::vector<JunitCase>& cases) {
   std::vector<std::string> suites;  // in order of first appearance
   for (const JunitCase& c : cases) {
@@ -539,13 +555,14 @@ std::string junit_xml(const std::vector<JunitCase>& cases) {
     double time_s = 0.0;
     for (const JunitCase& c : cases) {
       if (suite && c.suite != *suite) continue;
-      ++tests;
       time_s += c.time_s;
-      if (!c.error.empty()) {
-        ++errors;
-      } else if (std::any_of(c.figures.begin(), c.figures.end(),
-                             [](const FigureComparison& f) { return f.verdict == Verdict::kRegressed; })) {
-        ++failures;
+      for (const JunitFigureCase& f : figure_cases(c)) {
+        ++tests;
+        if (!c.error.empty()) {
+          ++errors;
+        } else if (f.figure && f.figure->verdict == Verdict::kRegressed) {
+          ++failures;
+        }
       }
     }
     char text[160];
@@ -559,23 +576,22 @@ std::string junit_xml(const std::vector<JunitCase>& cases) {
     out += "  <testsuite name=\"" + xml_escaped(suite) + "\" " + totals(&suite) + ">\n";
     for (const JunitCase& c : cases) {
       if (c.suite != suite) continue;
+      const std::vector<JunitFigureCase> figure_tests = figure_cases(c);
+      // The run's time shared by its figures, so that the suite's time is the runs'.
       char time[32];
-      std::snprintf(time, sizeof(time), "%.3f", c.time_s);
-      out += "    <testcase classname=\"" + xml_escaped(suite) + "\" name=\"" + xml_escaped(c.name) + "\" time=\"" +
-             time + "\">\n";
-      std::string regressed, all;
-      for (const FigureComparison& f : c.figures) {
-        all += figure_line(f) + "\n";
-        if (f.verdict == Verdict::kRegressed) regressed += (regressed.empty() ? "" : "; ") + figure_line(f);
+      std::snprintf(time, sizeof(time), "%.3f", c.time_s / static_cast<double>(figure_tests.size()));
+      for (const JunitFigureCase& f : figure_tests) {
+        out += "    <testcase classname=\"ltsim.regress." + xml_escaped(c.name) + "\" name=\"" + xml_escaped(f.name) +
+               "\" time=\"" + time + "\">\n";
+        const std::string line = f.figure ? figure_line(*f.figure) : "";
+        if (!c.error.empty()) {
+          out += "      <error type=\"run_failed\" message=\"" + xml_escaped(c.error) + "\"/>\n";
+        } else if (f.figure && f.figure->verdict == Verdict::kRegressed) {
+          out += "      <failure type=\"regression\" message=\"" + xml_escaped(line) + "\"/>\n";
+        }
+        if (!line.empty()) out += "      <system-out>" + xml_escaped(line) + "</system-out>\n";
+        out += "    </testcase>\n";
       }
-      if (!c.error.empty()) {
-        out += "      <error type=\"run_failed\" message=\"" + xml_escaped(c.error) + "\"/>\n";
-      } else if (!regressed.empty()) {
-        out += "      <failure type=\"regression\" message=\"" + xml_escaped(regressed) + "\">" + xml_escaped(all) +
-               "</failure>\n";
-      }
-      if (!all.empty()) out += "      <system-out>" + xml_escaped(all) + "</system-out>\n";
-      out += "    </testcase>\n";
     }
     out += "  </testsuite>\n";
   }

@@ -137,8 +137,9 @@ struct RegressSummary {
 RegressSummary summarize(const std::vector<RunResult>& results, const std::vector<FigureComparison>& comparisons);
 std::string summary_text(const RegressSummary& summary);
 
-// A JUnit XML report: one testsuite per baseline file, one testcase per run, a <failure> for
-// each run with a regressed figure, an <error> for a run that failed.
+// A JUnit XML report: one testsuite per baseline file, one testcase per run and figure (classname
+// ltsim.regress.<run>, name the figure; "run" for a run without baseline figures), a <failure>
+// for a regressed figure, an <error> on each of a failed run's testcases.
 struct JunitCase {
   std::string suite;  // the baseline file
   std::string name;   // the run

@@ -7,6 +7,7 @@
 #include <memory>
 #include <thread>
 
+#include "sim/data_dirs.h"
 #include "tools/batch.h"
 #include "tools/commands.h"
 #include "tools/regress.h"
@@ -16,7 +17,9 @@ namespace ltsim::tools {
 namespace {
 
 struct RegressOptions {
-  std::vector<std::string> paths{"tests/baselines"};
+  // The shipped suite wherever ltsim runs from: the installation's or the source tree's.
+  std::vector<std::string> paths{sim::data_dirs().baselines.string()};
+  bool only_failures = false;
   int jobs = 0;
   bool update = false;
   std::string junit_path;
@@ -129,7 +132,13 @@ int run_regress(const RegressOptions& o) {
   for (const RunResult& r : results) {
     if (r.failed) std::cout << r.name << ": run failed: " << r.failure_reason << '\n';
   }
-  std::cout << comparison_table(comparisons) << summary_text(summary);
+  if (o.only_failures) {
+    comparisons.erase(std::remove_if(comparisons.begin(), comparisons.end(),
+                                     [](const FigureComparison& c) { return c.verdict != Verdict::kRegressed; }),
+                      comparisons.end());
+  }
+  if (!comparisons.empty()) std::cout << comparison_table(comparisons);
+  std::cout << summary_text(summary);
   return summary.passed() ? kExitOk : kExitFailed;
 }
 
@@ -139,12 +148,15 @@ void add_regress_command(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<RegressOptions>();
   CLI::App* regress =
       app.add_subcommand("regress", "run the crash suite and compare peak F2 and the other figures with the baselines");
-  regress->add_option("BASELINES", options->paths, "baseline JSON files or folders of them")->capture_default_str();
+  regress->add_option("BASELINES,--baselines", options->paths, "baseline JSON files or folders of them")
+      ->capture_default_str();
   regress->add_option("-j,--jobs", options->jobs, "parallel workers (default: the core count)");
   regress->add_flag("--update", options->update,
                     "record the current run as the baselines (figures within tolerance keep their value) and print "
                     "what changed");
   regress->add_option("--junit", options->junit_path, "also write a JUnit XML report to this file");
+  regress->add_flag("--only-failures", options->only_failures,
+                    "print only the regressed figures (and failed runs) above the summary line");
   regress->callback([options, exit_code]() { *exit_code = run_regress(*options); });
 }
 

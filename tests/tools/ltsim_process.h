@@ -18,8 +18,9 @@ struct ProcessResult {
   std::string output;  // stdout and stderr together
 };
 
-inline ProcessResult run_ltsim(const std::string& arguments) {
-  const std::string command = std::string(LTSIM_BINARY) + " " + arguments + " 2>&1";
+// `shell_prefix` comes before the command in the shell, e.g. "cd /tmp && LTSIM_DATA=/data ".
+inline ProcessResult run_ltsim(const std::string& arguments, const std::string& shell_prefix = "") {
+  const std::string command = shell_prefix + std::string(LTSIM_BINARY) + " " + arguments + " 2>&1";
   ProcessResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;

@@ -201,7 +201,7 @@ TEST(Summary, FailsOnARegressionOrFailedRunAndAsksForAnUpdateOnImprovements) {
   EXPECT_NE(summary_text(s).find("1 regressed"), std::string::npos) << summary_text(s);
 }
 
-TEST(Junit, OneCasePerRunWithFailuresForRegressionsAndErrorsForFailedRuns) {
+TEST(Junit, OneCasePerRunAndFigureWithFailuresForRegressionsAndErrorsForFailedRuns) {
   const BaselineFile file = file_with({entry("ok", figures(200, 0.44, 3, 0.4, 0)), entry("a<b&c", figures(200, 0.44, 3, 0.4, 0))});
   JunitCase passing{"suite.json", "ok", 0.25, "",
                     compare_run(file, file.entries[0], run_result("ok", figures(200, 0.44, 3, 0.4, 0)), 0)};
@@ -209,17 +209,41 @@ TEST(Junit, OneCasePerRunWithFailuresForRegressionsAndErrorsForFailedRuns) {
                       compare_run(file, file.entries[1], run_result("a<b&c", figures(300, 0.44, 3, 0.4, 0)), 1)};
   JunitCase failed{"other.json", "blowup", 0.1, "run failed: solver blew up", {}};
   const std::string xml = junit_xml({passing, regressed, failed});
+  const std::size_t figure_count = regress_figures().size();
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", 0), 0u);
-  EXPECT_NE(xml.find("<testsuites name=\"ltsim regress\" tests=\"3\" failures=\"1\" errors=\"1\" time=\"0.850\">"),
+  // Every figure of the two compared runs is a test; the failed run without figures is one.
+  EXPECT_NE(xml.find("<testsuites name=\"ltsim regress\" tests=\"" + std::to_string(2 * figure_count + 1) +
+                     "\" failures=\"1\" errors=\"1\" time=\"0.850\">"),
             std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("<testsuite name=\"suite.json\" tests=\"2\" failures=\"1\" errors=\"0\""), std::string::npos) << xml;
-  EXPECT_NE(xml.find("name=\"a&lt;b&amp;c\""), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<failure type=\"regression\" message=\"peak_F2_N: baseline 200, now 300"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<error type=\"run_failed\" message=\"run failed: solver blew up\"/>"), std::string::npos) << xml;
-  const std::size_t ok_case = xml.find("name=\"ok\"");
-  EXPECT_EQ(xml.substr(ok_case, xml.find("</testcase>", ok_case) - ok_case).find("<failure"), std::string::npos)
-      << "the passing case has no failure\n" << xml;
+  EXPECT_NE(xml.find("<testsuite name=\"suite.json\" tests=\"" + std::to_string(2 * figure_count) +
+                     "\" failures=\"1\" errors=\"0\""),
+            std::string::npos)
+      << xml;
+  std::size_t testcases = 0;
+  for (std::size_t at = xml.find("<testcase "); at != std::string::npos; at = xml.find("<testcase ", at + 1)) {
+    ++testcases;
+  }
+  EXPECT_EQ(testcases, 2 * figure_count + 1) << xml;
+  for (const RegressFigure& figure : regress_figures()) {
+    EXPECT_NE(xml.find("<testcase classname=\"ltsim.regress.ok\" name=\"" + std::string(figure.name) + "\""),
+              std::string::npos)
+        << figure.name << "\n" << xml;
+  }
+  const std::size_t peak_case = xml.find("<testcase classname=\"ltsim.regress.a&lt;b&amp;c\" name=\"peak_F2_N\"");
+  ASSERT_NE(peak_case, std::string::npos) << xml;
+  const std::string peak = xml.substr(peak_case, xml.find("</testcase>", peak_case) - peak_case);
+  EXPECT_NE(peak.find("<failure type=\"regression\" message=\"peak_F2_N: baseline 200, now 300"), std::string::npos)
+      << xml;
+  const std::size_t final_case = xml.find("<testcase classname=\"ltsim.regress.a&lt;b&amp;c\" name=\"final_F2_N\"");
+  ASSERT_NE(final_case, std::string::npos) << xml;
+  EXPECT_EQ(xml.substr(final_case, xml.find("</testcase>", final_case) - final_case).find("<failure"),
+            std::string::npos)
+      << "only the regressed figure fails\n" << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"ltsim.regress.blowup\" name=\"run\" time=\"0.100\">\n"
+                     "      <error type=\"run_failed\" message=\"run failed: solver blew up\"/>"),
+            std::string::npos)
+      << xml;
 }
 
 TEST(BaselineFile, RoundTripsThroughJson) {
@@ -443,6 +467,60 @@ TEST(RegressCommand, UpdateRecordsRegressCatchesAndJunitReports) {
   EXPECT_EQ(run_ltsim("regress " + suite).exit_code, 0);
   result = run_ltsim("regress " + suite + " --update");
   EXPECT_NE(result.output.find("baselines unchanged"), std::string::npos) << result.output;
+}
+
+// A data folder laid out like an installation's share/ltsim (LTSIM_DATA): the shipped scene, a
+// short copy of a crash, and a baseline naming it relative to the baseline's folder. ltsim runs
+// from another folder: the baselines are found through the data folder, not the working one.
+TEST(RegressCommand, FindsItsBaselinesWhereverItRunsFromAndCanShowOnlyFailures) {
+  TemporaryFolder folder("regress_elsewhere");
+  const fs::path data = folder.path() / "data";
+  fs::create_directories(data / "scenes");
+  fs::create_directories(data / "scenarios");
+  fs::create_directories(data / "baselines");
+  fs::create_directories(folder.path() / "elsewhere");
+  fs::copy_file(kSourceDir + "/scenes/irb140.xml", data / "scenes" / "irb140.xml");
+  YAML::Node crash = YAML::Load(read_text(kCrashYaml));
+  // The impact is at about 0.3 s (20 mm at 100 mm/s from 0.1 s); the push goes on to the end.
+  crash["duration"] = 1.5;
+  YAML::Node push;
+  push.push_back(crash["operator"]["F1"][0]);
+  crash["operator"]["F1"] = push;
+  crash.remove("expect");
+  YAML::Emitter yaml;
+  yaml << crash;
+  write_text(data / "scenarios" / "crash.yaml", yaml.c_str());
+  write_text(data / "baselines" / "suite.json", placeholder_baseline({"../scenarios/crash.yaml"}));
+  const std::string in_elsewhere = "cd '" + (folder.path() / "elsewhere").string() + "' && LTSIM_DATA='" +
+                                   data.string() + "' ";
+
+  auto result = run_ltsim("regress --update -j 1", in_elsewhere);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("wrote " + (data / "baselines" / "suite.json").string()), std::string::npos)
+      << result.output;
+  result = run_ltsim("regress -j 1 --only-failures", in_elsewhere);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(table_rows(result.output).empty()) << "nothing failed, so no table\n" << result.output;
+  EXPECT_NE(result.output.find("0 regressed"), std::string::npos) << result.output;
+
+  // A regression of the peak: --only-failures shows its row alone, the full table every figure.
+  Loaded<BaselineFile> recorded = load_baseline_file((data / "baselines" / "suite.json").string());
+  ASSERT_TRUE(recorded.ok()) << joined(recorded.errors);
+  BaselineFile tampered = *recorded.value;
+  tampered.entries.at(0).figures["peak_F2_N"] *= 0.9;
+  // --baselines names a file of its own; its scenario paths stay relative to it.
+  fs::copy_file(data / "scenarios" / "crash.yaml", folder.path() / "crash.yaml");
+  tampered.entries.at(0).scenario = "crash.yaml";
+  write_text(folder.path() / "tampered.json", baseline_json(tampered));
+  result = run_ltsim("regress -j 1 --only-failures --baselines '" + (folder.path() / "tampered.json").string() + "'",
+                     in_elsewhere);
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  const std::vector<std::vector<std::string>> rows = table_rows(result.output);
+  ASSERT_EQ(rows.size(), 1u) << result.output;
+  EXPECT_EQ(rows[0][1], "peak_F2_N");
+  EXPECT_EQ(rows[0].back(), "REGRESSED");
+  result = run_ltsim("regress -j 1 '" + (folder.path() / "tampered.json").string() + "'", in_elsewhere);
+  EXPECT_EQ(table_rows(result.output).size(), regress_figures().size()) << result.output;
 }
 
 // The shipped baseline entry of `name`, pointed at a copy of its scenario in `folder` with
