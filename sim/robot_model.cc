@@ -5,10 +5,13 @@
 #include <fstream>
 #include <vector>
 
+#include "sim/mujoco_messages.h"
+
 namespace ltsim::sim {
 namespace {
 
 ModelPtr load_from_vfs_or_file(const char* path, const mjVFS* vfs, const std::string& label) {
+  install_mujoco_message_handlers();
   char error[1024] = "";
   ModelPtr model(mj_loadXML(path, vfs, error, sizeof(error)));
   if (!model) throw ModelError(label + ": cannot load MJCF model: " + error);

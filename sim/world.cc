@@ -1,9 +1,11 @@
 #include "sim/world.h"
 
 #include <cmath>
+#include <iterator>
 
 #include <Eigen/Geometry>
 
+#include "sim/mujoco_messages.h"
 #include "sim/units.h"
 
 namespace ltsim::sim {
@@ -45,6 +47,7 @@ World::World(const mjModel* model, const WorldSettings& settings, const std::str
       F1_channel_(settings.sensors, kF1NoiseStream),
       F2_channel_(settings.sensors, kF2NoiseStream) {
   if (const std::string error = settings.validate(); !error.empty()) throw ModelError(label + ": " + error);
+  install_mujoco_message_handlers();
   model_->opt.timestep = settings.physics_dt_s;
   physics_steps_per_sample_ = static_cast<int>(std::lround(settings.Ts_s / settings.physics_dt_s));
   // No wall until one is placed: the tool-wall pair is the only contact in an ltsim scene.
@@ -180,14 +183,10 @@ WorldStepResult World::step_to_next_sample() {
     servo_.step(model_.get(), data_.get(), actuation_.servo_step(model_.get(), dt_s), dt_s);
     // MuJoCo resets the state (and its time) when it detects a blow-up, so keep the time here.
     const double t_before_s = data_->time;
-    if (step == 0) {
-      // The last forward pass (end of the previous sample, reset or place_wall) already did this
-      // state's position and velocity stages and only the controls changed since: mj_step2 does
-      // the rest of mj_step, with the same result and an eighth less work per sample.
-      mj_step2(model_.get(), data_.get());
-    } else {
-      mj_step(model_.get(), data_.get());
-    }
+    // The last forward pass (end of the previous sample, reset or place_wall) already did this
+    // state's position and velocity stages and only the controls changed since: mj_step2 does
+    // the rest of mj_step, with the same result and an eighth less work per sample.
+    if (!call_mujoco(step == 0 ? mj_step2 : mj_step, t_before_s)) return WorldStepResult::kFailed;
     const char* reason = nullptr;
     if (!check_physics(&reason)) {
       failure_reason_ = std::string(reason) + " at t = " + std::to_string(t_before_s) + " s";
@@ -196,8 +195,40 @@ WorldStepResult World::step_to_next_sample() {
     wall_.update_after_step(data_.get(), index_.wall_mocap, tool_wall_penetration_m());
   }
   // Sensors and kinematics at t_k+1 as the next sample will read them.
-  mj_forward(model_.get(), data_.get());
+  if (!call_mujoco(mj_forward, data_->time)) return WorldStepResult::kFailed;
   return WorldStepResult::kOk;
+}
+
+bool World::call_mujoco(void (*function)(const mjModel*, mjData*), double t_s) {
+  const mjModel* const m = model_.get();
+  mjData* const d = data_.get();
+  try {
+    call_catching_mujoco_errors([function, m, d] { function(m, d); });
+    return true;
+  } catch (const MujocoError& e) {
+    // MuJoCo left its data mid-call: this world runs no further (failure_reason_ is set).
+    failure_reason_ = std::string(e.what()) + " at t = " + std::to_string(t_s) + " s";
+    return false;
+  }
+}
+
+std::vector<std::string> World::mujoco_warnings() const {
+  // mjtWarning's names and meanings (mjdata.h); mju_warningText is not used as it writes a static
+  // buffer that parallel runs would share.
+  static constexpr const char* kWarnings[] = {
+      "INERTIA: (near) singular inertia matrix", "CONTACTFULL: too many contacts in contact list",
+      "CNSTRFULL: too many constraints",         "VGEOMFULL: too many visual geoms",
+      "BADQPOS: bad number in qpos",             "BADQVEL: bad number in qvel",
+      "BADQACC: bad number in qacc",             "BADCTRL: bad number in ctrl"};
+  static_assert(std::size(kWarnings) == mjNWARNING, "a MuJoCo warning without a name here");
+  std::vector<std::string> warnings;
+  for (int w = 0; w < mjNWARNING; ++w) {
+    const mjWarningStat& stat = data_->warning[w];
+    if (stat.number <= 0) continue;
+    warnings.push_back(std::string(kWarnings[w]) + " (" + std::to_string(stat.number) +
+                       (stat.number == 1 ? " time" : " times") + ", last info " + std::to_string(stat.lastinfo) + ")");
+  }
+  return warnings;
 }
 
 Eigen::Vector3d World::tcp_position_world_mm() const {

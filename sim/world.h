@@ -11,6 +11,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -72,6 +73,9 @@ class World : public RobotCell {
   // Advances Ts. kFailed (with failure_reason()) on NaN or a solver blow-up; the run is invalid then.
   WorldStepResult step_to_next_sample() override;
   const std::string& failure_reason() const override { return failure_reason_; }
+  // The warnings MuJoCo counted in this world's data since the last reset, each with its name,
+  // count and last info (sim/mujoco_messages.h); empty when it raised none.
+  std::vector<std::string> mujoco_warnings() const;
 
   WorldState state() const override;
   Eigen::Vector3d tcp_position_world_mm() const override;
@@ -89,6 +93,8 @@ class World : public RobotCell {
   void apply_external_forces();
   double tool_wall_penetration_m() const;
   bool check_physics(const char** reason) const;
+  // MuJoCo's `function` on this world; false (failure_reason_ set) when it raised an error.
+  bool call_mujoco(void (*function)(const mjModel*, mjData*), double t_s);
 
   ModelPtr model_;
   DataPtr data_;
