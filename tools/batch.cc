@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "sim/robot_model.h"
+#include "tools/input_file.h"
 #include "tools/results.h"
+#include "tools/yaml_errors.h"
 
 namespace ltsim::tools {
 
@@ -16,6 +18,7 @@ std::map<std::string, sim::ModelPtr> load_scenes(const std::vector<Scenario>& sc
   for (const Scenario& scenario : scenarios) {
     const std::string path = scenario.robot.scene_path;
     if (scenes.count(path)) continue;
+    check_input_file(path, kMaxSceneFileBytes);
     sim::ModelPtr model = sim::load_model_file(path);
     sim::index_robot_model(model.get(), path);
     scenes.emplace(path, std::move(model));
@@ -33,6 +36,9 @@ std::optional<std::map<std::string, sim::ModelPtr>> load_scenes_reporting(const 
     return load_scenes(scenarios);
   } catch (const sim::ModelError& e) {
     errors << "error: " << e.what() << '\n';
+    return std::nullopt;
+  } catch (const InputErrorException& e) {
+    errors << e.what() << '\n';
     return std::nullopt;
   }
 }

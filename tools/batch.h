@@ -17,7 +17,8 @@
 
 namespace ltsim::tools {
 
-// Loads each distinct scene once. Throws sim::ModelError for a missing or invalid scene.
+// Loads each distinct scene once. Throws sim::ModelError for an invalid scene, InputErrorException
+// for one that is not a readable regular file (tools/input_file.h).
 std::map<std::string, sim::ModelPtr> load_scenes(const std::vector<Scenario>& scenarios);
 
 // -j N, or the machine's core count when N is not given (0).

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
+#include "tools/input_file.h"
 #include "tools/yaml_errors.h"
 
 namespace ltsim::tools {
@@ -59,11 +58,7 @@ std::vector<CsvField> split_csv_line(std::string_view line) {
 }
 
 CsvTable CsvTable::read_file(const std::string& file) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) throw InputErrorException({file, 0, 0, "", "cannot open file"});
-  std::stringstream text;
-  text << stream.rdbuf();
-  return parse(text.str(), file);
+  return parse(read_input_file(file, kMaxCsvFileBytes), file);
 }
 
 CsvTable CsvTable::parse(std::string_view text, const std::string& file) {

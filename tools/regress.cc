@@ -4,14 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
 
+#include "tools/input_file.h"
 #include "tools/sweep.h"
 #include "tools/yaml_errors.h"
 
@@ -315,11 +314,10 @@ Loaded<BaselineFile> load_baseline_text(const std::string& json_text, const std:
 }
 
 Loaded<BaselineFile> load_baseline_file(const std::string& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) return {std::nullopt, {InputError{path, 0, 0, "", "cannot open file"}}};
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return load_baseline_text(text.str(), path);
+  InputError error;
+  const std::optional<std::string> text = read_input_file(path, kMaxYamlFileBytes, &error);
+  if (!text) return {std::nullopt, {error}};
+  return load_baseline_text(*text, path);
 }
 
 std::string baseline_json(const BaselineFile& file) {
@@ -332,13 +330,9 @@ std::string baseline_json(const BaselineFile& file) {
 }
 
 std::vector<std::string> baseline_paths(const std::string& file_or_folder) {
-  if (!fs::is_directory(file_or_folder)) return {file_or_folder};
-  std::vector<std::string> paths;
-  for (const auto& entry : fs::directory_iterator(file_or_folder)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") paths.push_back(entry.path().string());
-  }
-  std::sort(paths.begin(), paths.end());
-  return paths;
+  std::error_code error;
+  if (!fs::is_directory(file_or_folder, error)) return {file_or_folder};
+  return input_files_in_folder(file_or_folder, {".json"});
 }
 
 Loaded<std::vector<SuiteRun>> resolve_suite(const std::vector<BaselineFile>& files, bool allow_placeholders) {

@@ -78,7 +78,7 @@ Loaded<BaselineFile> load_baseline_text(const std::string& json_text, const std:
 // The file as JSON, in a fixed layout (one figure a line, so a diff shows which figure changed).
 std::string baseline_json(const BaselineFile& file);
 
-// A file, or every *.json in a folder (sorted).
+// A file, or every *.json in a folder (sorted; tools/input_file.h: input_files_in_folder).
 std::vector<std::string> baseline_paths(const std::string& file_or_folder);
 
 // One scenario run of the suite: the baseline file and entry it belongs to.

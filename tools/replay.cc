@@ -5,10 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <system_error>
 #include <utility>
 
@@ -16,6 +14,7 @@
 #include "controller/impedance.h"
 #include "tools/commands.h"
 #include "tools/csv_table.h"
+#include "tools/input_file.h"
 #include "tools/results.h"
 
 namespace ltsim::tools {
@@ -47,14 +46,6 @@ std::string format_g(double value, int digits) {
   char text[40];
   std::snprintf(text, sizeof text, "%.*g", digits, value);
   return text;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, 0, "", "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 template <class Params>
@@ -282,7 +273,7 @@ int replay(const ReplayOptions& options, std::ostream& errors) {
   try {
     const ReplayController made = make_replay_controller(options.controller, options.params_file);
     const std::vector<ReplayRow> rows =
-        parse_replay_csv(read_file(options.input_file), options.input_file, made.Ts);
+        parse_replay_csv(read_input_file(options.input_file, kMaxCsvFileBytes), options.input_file, made.Ts);
     std::vector<ControllerOutput> outputs;
     if (const std::optional<InputError> failure =
             run_replay(*made.controller, rows, options.input_file, &outputs)) {
@@ -297,7 +288,7 @@ int replay(const ReplayOptions& options, std::ostream& errors) {
       const std::string prefix = options.output_file + ": ";
       if (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
       errors << InputError{options.output_file, 0, 0, "", message}.format() << '\n';
-      return kExitBadInput;
+      return kExitFailed;
     }
   } catch (const InputErrorException& e) {
     errors << e.what() << '\n';

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -13,6 +12,7 @@
 #include "tools/batch.h"
 #include "tools/batch_review.h"
 #include "tools/commands.h"
+#include "tools/input_file.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -27,16 +27,15 @@ std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, c
                                         bool* had_bad_input) {
   std::vector<std::string> files;
   for (const std::string& path : paths) {
-    if (fs::is_directory(path)) {
-      std::vector<std::string> in_folder;
-      for (const auto& entry : fs::directory_iterator(path)) {
-        const std::string extension = entry.path().extension().string();
-        if (entry.is_regular_file() && (extension == ".yaml" || extension == ".yml")) {
-          in_folder.push_back(entry.path().string());
-        }
+    std::error_code error;
+    if (fs::is_directory(path, error)) {
+      try {
+        const std::vector<std::string> in_folder = input_files_in_folder(path, {".yaml", ".yml"});
+        files.insert(files.end(), in_folder.begin(), in_folder.end());
+      } catch (const InputErrorException& e) {
+        std::cerr << e.what() << '\n';
+        *had_bad_input = true;
       }
-      std::sort(in_folder.begin(), in_folder.end());
-      files.insert(files.end(), in_folder.begin(), in_folder.end());
     } else {
       files.push_back(path);
     }
@@ -170,12 +169,7 @@ void add_merge_command(CLI::App& app, int* exit_code) {
   merge->callback([inputs, output, exit_code]() {
     std::string header, body;
     for (const std::string& input : *inputs) {
-      std::ifstream in(input);
-      if (!in) {
-        std::cerr << input << ": cannot read\n";
-        *exit_code = kExitBadInput;
-        return;
-      }
+      std::istringstream in(read_input_file(input, kMaxCsvFileBytes));
       std::string line;
       std::getline(in, line);
       if (header.empty()) {

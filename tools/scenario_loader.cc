@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <tuple>
@@ -12,6 +11,7 @@
 
 #include "controller/parameters.h"
 #include "sim/robot_model.h"
+#include "tools/input_file.h"
 
 namespace ltsim::tools {
 namespace {
@@ -254,7 +254,9 @@ void read_name(Reader& r, const YAML::Node& root, Scenario* s) {
             "'" + *name + "' is not a folder-safe name: use letters, digits and _ . = - only");
   } else if (name->size() > kMaxNameLength) {
     r.error(f.node, f.path,
-            "'" + *name + "' is longer than " + std::to_string(kMaxNameLength) + " characters");
+            "'" + *name + "' is longer than " + std::to_string(kMaxNameLength) +
+                " characters, the most that its staging folder .NAME.tmp-PID-N leaves of NAME_MAX (" +
+                std::to_string(NAME_MAX) + ")");
   } else {
     s->name = *name;
   }
@@ -763,11 +765,10 @@ Loaded<Scenario> load_scenario_text(const std::string& yaml_text, const std::str
 }
 
 Loaded<Scenario> load_scenario_file(const std::string& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) return {std::nullopt, {InputError{path, 0, 0, "", "cannot open file"}}};
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return load_scenario_text(text.str(), path);
+  InputError error;
+  const std::optional<std::string> text = read_input_file(path, kMaxYamlFileBytes, &error);
+  if (!text) return {std::nullopt, {error}};
+  return load_scenario_text(*text, path);
 }
 
 }  // namespace ltsim::tools

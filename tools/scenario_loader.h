@@ -5,6 +5,7 @@
 // file, line, column and key path (e.g. "wall.stiffness_N_per_mm", "operator.F1[1].t").
 // scenarios/README.md documents the format.
 
+#include <climits>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/atomic_file.h"
 #include "tools/scenario.h"
 #include "tools/yaml_errors.h"
 
@@ -40,8 +42,9 @@ Loaded<Scenario> load_scenario_document(const YAML::Node& root, const std::strin
 // Parses YAML text; a syntax error becomes an InputError at its line and column.
 Loaded<YAML::Node> parse_yaml_text(const std::string& yaml_text, const std::string& file);
 
-// Names of scenarios and variants become result folder names.
-constexpr std::size_t kMaxNameLength = 255;
+// Names of scenarios and variants become result folder names, staged first as .NAME.tmp-PID-N
+// (tools/results.h), which must fit in NAME_MAX (255) bytes: 255 - 1 - 33 = 221.
+constexpr std::size_t kMaxNameLength = NAME_MAX - 1 - sim::kMaxTemporarySuffixLength;
 bool is_folder_safe_name(const std::string& name);  // [A-Za-z0-9_.=-]+, not "." or ".."
 
 }  // namespace ltsim::tools

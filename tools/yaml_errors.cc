@@ -1,8 +1,9 @@
 #include "tools/yaml_errors.h"
 
+#include "tools/input_file.h"
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <utility>
 
 namespace ltsim::tools {
@@ -76,10 +77,9 @@ std::string unknown_key_message(std::string_view key, const std::vector<std::str
 }
 
 YAML::Node load_yaml_file(const std::string& file) {
-  std::ifstream stream(file);
-  if (!stream) throw InputErrorException({file, 0, 0, "", "cannot open file"});
+  const std::string text = read_input_file(file, kMaxYamlFileBytes);
   try {
-    return YAML::Load(stream);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     const SourcePosition position = from_mark(e.mark);
     throw InputErrorException({file, position.line, position.column, "", e.msg});

@@ -18,8 +18,9 @@ struct ProcessResult {
   std::string output;  // stdout and stderr together
 };
 
-inline ProcessResult run_ltsim(const std::string& arguments) {
-  const std::string command = std::string(LTSIM_BINARY) + " " + arguments + " 2>&1";
+// A /bin/sh command line, e.g. one that sets a limit and then runs ltsim_command(...).
+inline ProcessResult run_shell(const std::string& command_line) {
+  const std::string command = "{ " + command_line + "; } 2>&1";
   ProcessResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -30,6 +31,10 @@ inline ProcessResult run_ltsim(const std::string& arguments) {
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
+
+inline std::string ltsim_command(const std::string& arguments) { return std::string(LTSIM_BINARY) + " " + arguments; }
+
+inline ProcessResult run_ltsim(const std::string& arguments) { return run_shell(ltsim_command(arguments)); }
 
 inline std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -496,7 +496,9 @@ TEST(LoadScenarioErrors, NamesMustBeFolderSafe) {
             "and _ . = - only");
   const std::string long_name(kMaxNameLength + 1, 'a');
   EXPECT_EQ(error_of("name: " + long_name + "\nduration: 6\n"),
-            "bad.yaml:1:7: error: name: '" + long_name + "' is longer than 255 characters");
+            "bad.yaml:1:7: error: name: '" + long_name +
+                "' is longer than 221 characters, the most that its staging folder .NAME.tmp-PID-N leaves of "
+                "NAME_MAX (255)");
   EXPECT_TRUE(load("name: " + std::string(kMaxNameLength, 'a') + "\nduration: 6\n").ok());
   EXPECT_TRUE(is_folder_safe_name("crash_500_F15"));
   EXPECT_TRUE(is_folder_safe_name("crash__wall.stiffness_N_per_mm=10"));
