@@ -20,7 +20,9 @@ TEST(CallCatchingMujocoErrors, AnMjuErrorBecomesAnException) {
     call_catching_mujoco_errors([data] { mj_stackAlloc(data, INT_MAX / 16); });
     ADD_FAILURE() << "no error";
   } catch (const MujocoError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("MuJoCo error: mj_stackAlloc", 0), 0u) << e.what();
+    // MuJoCo 2.2.2 says "Stack overflow".
+    EXPECT_EQ(std::string(e.what()).rfind("MuJoCo error: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
   }
   const mjModel* m = model.get();
   EXPECT_NO_THROW(call_catching_mujoco_errors([m, data] { mj_forward(m, data); }));

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "tools/yaml_errors.h"
@@ -72,7 +74,7 @@ TEST(CsvTableTest, MissingFileIsNamed) {
     CsvTable::read_file("/nonexistent/log.csv");
     FAIL() << "expected an error";
   } catch (const InputErrorException& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/log.csv: error: cannot open file");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/log.csv: error: cannot open file: " + std::string(std::strerror(ENOENT)));
   }
 }
 

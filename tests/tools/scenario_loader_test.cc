@@ -3,6 +3,8 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -654,7 +656,7 @@ TEST(LoadScenarioFile, MissingFileAndSyntaxErrorNameTheFile) {
   const std::string absent = (dir / "absent.yaml").string();
   const Loaded<Scenario> missing = load_scenario_file(absent);
   ASSERT_EQ(missing.errors.size(), 1u);
-  EXPECT_EQ(missing.errors[0].format(), absent + ": error: cannot open file");
+  EXPECT_EQ(missing.errors[0].format(), absent + ": error: cannot open file: " + std::strerror(ENOENT));
 
   write_file(dir / "broken.yaml", "name: t\nwall: {a: 1\n");
   const Loaded<Scenario> broken = load_scenario_file((dir / "broken.yaml").string());

@@ -3,6 +3,8 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -205,12 +207,13 @@ TEST(ExpandSweepErrors, ACombinationErrorNamesItsVariant) {
 }
 
 TEST(ExpandSweepErrors, VariantNamesMustFitAFolderName) {
-  // 250 + "__seed=1" is 258 characters, over the 255 a folder name may have.
-  const std::string base(250, 'a');
+  // The longest name the file may have, plus "__seed=1": over kMaxNameLength (221).
+  const std::string base(kMaxNameLength, 'a');
   const std::string variant = base + "__seed=1";
   EXPECT_EQ(expansion_errors("name: " + base + "\nduration: 6\nsweep: {seed: [1]}\n"),
             (std::vector<std::string>{"bad.yaml:1:7: error: name: '" + variant +
-                                      "' is longer than 255 characters (in sweep variant " +
+                                      "' is longer than 221 characters, the most that its staging folder "
+                                      ".NAME.tmp-PID-N leaves of NAME_MAX (255) (in sweep variant " +
                                       variant + ")"}));
 }
 
@@ -331,7 +334,7 @@ TEST(LoadScenarioVariants, LoadsAndExpandsAFile) {
   EXPECT_EQ(loaded.value->front().source_file, (dir / "crash.yaml").string());
   const Loaded<std::vector<Scenario>> missing = load_scenario_variants((dir / "none.yaml").string());
   ASSERT_EQ(missing.errors.size(), 1u);
-  EXPECT_EQ(missing.errors[0].format(), (dir / "none.yaml").string() + ": error: cannot open file");
+  EXPECT_EQ(missing.errors[0].format(), (dir / "none.yaml").string() + ": error: cannot open file: " + std::strerror(ENOENT));
   std::filesystem::remove_all(dir);
 }
 

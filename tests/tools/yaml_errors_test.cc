@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace ltsim::tools {
@@ -125,7 +127,7 @@ TEST(ValidationErrorAt, PointsAtTheKeysValue) {
 TEST(LoadYamlFile, MissingFileAndSyntaxError) {
   const InputError missing =
       expect_input_error([] { load_yaml_file("/nonexistent/ltsim/p.yaml"); });
-  EXPECT_EQ(missing.format(), "/nonexistent/ltsim/p.yaml: error: cannot open file");
+  EXPECT_EQ(missing.format(), "/nonexistent/ltsim/p.yaml: error: cannot open file: " + std::string(std::strerror(ENOENT)));
 
   const std::string path = ::testing::TempDir() + "yaml_errors_test_bad.yaml";
   {
