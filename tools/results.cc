@@ -3,9 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <unistd.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tools/json_text.h"
 
 namespace ltsim::tools {
 namespace {
@@ -29,23 +33,6 @@ std::string number(double value) {
   return out;
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::string run_status(const RunResult& result) {
@@ -53,25 +40,78 @@ std::string run_status(const RunResult& result) {
   return result.expectations_pass() ? "ok" : "expect_failed";
 }
 
+// A JSON object of (key, JSON value) members, one per line, its members indented by `indent`.
+std::string json_object(const std::vector<std::pair<std::string, std::string>>& members, const std::string& indent) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    out += (i ? ",\n" : "\n") + indent + json_string(members[i].first) + ": " + members[i].second;
+  }
+  return out + "\n" + indent.substr(2) + "}";
+}
+
 std::string summary_json(const RunResult& result) {
-  std::string out = "{\n  \"name\": " + json_string(result.name) + ",\n";
-  out += "  \"status\": " + json_string(run_status(result)) + ",\n";
-  if (result.failed) out += "  \"failure_reason\": " + json_string(result.failure_reason) + ",\n";
+  // Members in this order; a new one is one more entry.
+  std::vector<std::pair<std::string, std::string>> members;
+  members.emplace_back("name", json_string(result.name));
+  members.emplace_back("status", json_string(run_status(result)));
+  if (result.failed) members.emplace_back("failure_reason", json_string(result.failure_reason));
   // Figures in the documented order.
   for (const std::string& figure : summary_figure_names()) {
-    out += "  " + json_string(figure) + ": " + number(result.figures.at(figure)) + ",\n";
+    members.emplace_back(figure, number(result.figures.at(figure)));
   }
-  out += "  \"expect\": [";
+  std::string expect = "[";
   for (std::size_t i = 0; i < result.expectations.size(); ++i) {
     const ExpectResult& e = result.expectations[i];
-    out += i ? ",\n    {" : "\n    {";
-    out += "\"figure\": " + json_string(e.bound.figure);
-    if (e.bound.min) out += ", \"min\": " + number(*e.bound.min);
-    if (e.bound.max) out += ", \"max\": " + number(*e.bound.max);
-    out += ", \"value\": " + number(e.value) + ", \"pass\": " + (e.pass ? "true" : "false") + "}";
+    expect += i ? ",\n    {" : "\n    {";
+    expect += "\"figure\": " + json_string(e.bound.figure);
+    if (e.bound.min) expect += ", \"min\": " + number(*e.bound.min);
+    if (e.bound.max) expect += ", \"max\": " + number(*e.bound.max);
+    expect += ", \"value\": " + number(e.value) + ", \"pass\": " + (e.pass ? "true" : "false") + "}";
   }
-  out += result.expectations.empty() ? "]\n}\n" : "\n  ]\n}\n";
-  return out;
+  members.emplace_back("expect", expect + (result.expectations.empty() ? "]" : "\n  ]"));
+  std::string warnings = "[";
+  for (const std::string& warning : result.mujoco_warnings) {
+    warnings += (warnings.size() > 1 ? ", " : "") + json_string(warning);
+  }
+  members.emplace_back("mujoco_warnings", warnings + "]");
+  members.emplace_back("configuration_sha256", json_string(configuration_sha256(result.configuration)));
+  members.emplace_back("configuration", json_object(result.configuration, "    "));
+  return json_object(members, "  ") + "\n";
+}
+
+std::optional<SummaryFile> parse_summary_json(const std::string& text) {
+  try {
+    // JSON is YAML; null figures read as NaN, which results_csv writes null again.
+    const YAML::Node root = YAML::Load(text);
+    const auto number_at = [](const YAML::Node& node) {
+      return node.IsNull() ? std::numeric_limits<double>::quiet_NaN() : node.as<double>();
+    };
+    SummaryFile file;
+    RunResult& r = file.result;
+    r.name = root["name"].as<std::string>();
+    const std::string status = root["status"].as<std::string>();
+    r.failed = status == "failed";
+    if (r.failed) r.failure_reason = root["failure_reason"].as<std::string>();
+    for (const std::string& figure : summary_figure_names()) {
+      if (!root[figure].IsDefined()) return std::nullopt;
+      r.figures[figure] = number_at(root[figure]);
+    }
+    for (const YAML::Node& e : root["expect"]) {
+      ExpectResult expect;
+      expect.bound.figure = e["figure"].as<std::string>();
+      if (e["min"]) expect.bound.min = number_at(e["min"]);
+      if (e["max"]) expect.bound.max = number_at(e["max"]);
+      expect.value = number_at(e["value"]);
+      expect.pass = e["pass"].as<bool>();
+      r.expectations.push_back(expect);
+    }
+    for (const YAML::Node& warning : root["mujoco_warnings"]) r.mujoco_warnings.push_back(warning.as<std::string>());
+    if (run_status(r) != status) return std::nullopt;
+    file.configuration_sha256 = root["configuration_sha256"].as<std::string>();
+    return file;
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
 }
 
 std::string log_csv(const RunResult& result) {
@@ -113,12 +153,24 @@ void write_run_folder(const std::filesystem::path& output_dir, const RunResult& 
   fs::create_directories(output_dir);
   const fs::path final_dir = output_dir / result.name;
   const fs::path staging = sim::temporary_path_beside(output_dir / ("." + result.name));
-  fs::remove_all(staging);
-  fs::create_directory(staging);
-  if (!result.log.empty()) write_file_atomically(staging / "log.csv", log_csv(result));
-  write_file_atomically(staging / "summary.json", summary_json(result));
-  fs::remove_all(final_dir);
-  fs::rename(staging, final_dir);
+  try {
+    fs::remove_all(staging);
+    fs::create_directory(staging);
+    if (!result.log.empty()) write_file_atomically(staging / "log.csv", log_csv(result));
+    write_file_atomically(staging / "summary.json", summary_json(result));
+    fs::remove_all(final_dir);
+    fs::rename(staging, final_dir);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    // Named as the user knows the folder, not by its staging name.
+    std::string message = e.what();
+    for (std::size_t at = message.find(staging.string()); at != std::string::npos;
+         at = message.find(staging.string(), at)) {
+      message.replace(at, staging.string().size(), final_dir.string());
+    }
+    throw std::runtime_error(message);
+  }
 }
 
 }  // namespace ltsim::tools

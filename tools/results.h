@@ -6,6 +6,7 @@
 //   DIR/results.csv        one row per scenario of a batch
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,16 @@ namespace ltsim::tools {
 std::string run_status(const RunResult& result);
 
 std::string summary_json(const RunResult& result);
+
+// A summary.json read back: the result as results_csv and results_table need it (name, status,
+// failure reason, figures, expect bounds and values, MuJoCo's warnings; no log and no
+// configuration) and the configuration hash it records. Nothing when the text is not a complete
+// summary (not JSON, a figure or the hash missing).
+struct SummaryFile {
+  RunResult result;
+  std::string configuration_sha256;
+};
+std::optional<SummaryFile> parse_summary_json(const std::string& text);
 std::string log_csv(const RunResult& result);
 std::string results_csv(const std::vector<RunResult>& results);
 

@@ -13,6 +13,7 @@
 #include "tools/batch_review.h"
 #include "tools/commands.h"
 #include "tools/input_file.h"
+#include "tools/output_folder.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -65,6 +66,24 @@ std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, c
   return scenarios;
 }
 
+// DIR/NAME's result when its summary.json records this scenario's resolved configuration (and
+// log.csv is there when logs are kept): what --resume keeps instead of running it again.
+std::optional<RunResult> kept_result(const fs::path& output_dir, const Scenario& scenario, bool need_log) {
+  const fs::path folder = output_dir / scenario.name;
+  std::error_code error;
+  if (need_log && !fs::is_regular_file(folder / "log.csv", error)) return std::nullopt;
+  std::optional<SummaryFile> summary;
+  try {
+    summary = parse_summary_json(read_input_file((folder / "summary.json").string(), kMaxYamlFileBytes));
+  } catch (const InputErrorException&) {
+    return std::nullopt;  // no summary (or not a readable one): not complete
+  }
+  const ResolvedConfiguration configuration = resolved_configuration(scenario);
+  if (!summary || summary->configuration_sha256 != configuration_sha256(configuration)) return std::nullopt;
+  summary->result.configuration = configuration;
+  return std::move(summary->result);
+}
+
 struct BatchCommandOptions {
   std::vector<std::string> paths;
   std::string output_dir = "results";
@@ -72,6 +91,7 @@ struct BatchCommandOptions {
   std::string shard;
   bool no_log = false;
   int log_every = 1;
+  bool resume = false;
   BatchReview review;  // batch only
 };
 
@@ -91,6 +111,8 @@ int run_scenarios(const BatchCommandOptions& o) {
   }
   bool had_bad_input = false;
   const std::vector<Scenario> scenarios = collect_scenarios(o.paths, shard, &had_bad_input);
+  // Nothing left to run: the output folder is not touched.
+  if (had_bad_input && scenarios.empty()) return kExitBadInput;
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
   BatchOptions options;
@@ -109,16 +131,36 @@ int run_scenarios(const BatchCommandOptions& o) {
       return run_with_review(scenario, model, options.run, options.output_dir, o.review);
     };
   }
-  const std::vector<RunResult> results =
-      run_batch(scenarios, *scenes, options, std::cerr, ::isatty(STDERR_FILENO) != 0);
   try {
-    fs::create_directories(options.output_dir);
+    check_output_folder(options.output_dir);
+  } catch (const InputErrorException& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  remove_stale_staging(options.output_dir, std::cerr);
+  std::vector<std::optional<RunResult>> kept(scenarios.size());
+  std::vector<Scenario> to_run;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (o.resume) kept[i] = kept_result(options.output_dir, scenarios[i], options.run.keep_log);
+    if (!kept[i]) to_run.push_back(scenarios[i]);
+  }
+  if (o.resume) {
+    std::cerr << "ltsim: --resume: " << scenarios.size() - to_run.size() << " kept, " << to_run.size() << " to run\n";
+  }
+  std::vector<RunResult> ran = run_batch(to_run, *scenes, options, std::cerr, ::isatty(STDERR_FILENO) != 0);
+  // In the order of a full run, so that results.csv is the same as its.
+  std::vector<RunResult> results;
+  auto next_ran = ran.begin();
+  for (std::optional<RunResult>& k : kept) results.push_back(k ? std::move(*k) : std::move(*next_ran++));
+  bool wrote_results = true;
+  try {
     write_file_atomically(options.output_dir / "results.csv", results_csv(results));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return kExitBadInput;
+    wrote_results = false;
   }
-  std::cout << results_table(results);
+  std::cout << results_table(results);  // with each run's own failure, e.g. its write error
+  if (!wrote_results) return kExitFailed;
   if (had_bad_input) return kExitBadInput;
   const bool all_pass = std::all_of(results.begin(), results.end(),
                                     [](const RunResult& r) { return run_status(r) == "ok"; });
@@ -129,6 +171,9 @@ void add_output_options(CLI::App* command, BatchCommandOptions* o) {
   command->add_option("-o,--output", o->output_dir, "results folder")->capture_default_str();
   command->add_flag("--no-log", o->no_log, "write summary.json only, no log.csv");
   command->add_option("--log-every", o->log_every, "keep every Nth control sample in log.csv")->capture_default_str();
+  command->add_flag("--resume", o->resume,
+                    "run only the variants without a complete result (DIR/NAME/summary.json of the same "
+                    "configuration)");
 }
 
 }  // namespace
@@ -187,7 +232,7 @@ void add_merge_command(CLI::App& app, int* exit_code) {
       write_file_atomically(*output, header + "\n" + body);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';
-      *exit_code = kExitBadInput;
+      *exit_code = kExitFailed;
       return;
     }
     *exit_code = kExitOk;

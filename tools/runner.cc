@@ -13,6 +13,7 @@
 #include "controller/impedance.h"
 #include "controller/safety_zone.h"
 #include "sim/arm_pose.h"
+#include "sim/mujoco_messages.h"
 #include "sim/rigid_cell.h"
 #include "sim/units.h"
 #include "tools/summary.h"
@@ -147,6 +148,8 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   result.name = scenario.name;
+  result.configuration = resolved_configuration(scenario);
+  const sim::MujocoMessageLabel label(scenario.name);
 
   const std::unique_ptr<sim::RobotCell> owned_cell = make_robot_cell(scenario, model);
   sim::RobotCell& cell = *owned_cell;
@@ -264,6 +267,7 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
     }
   }
 
+  if (physics_world) result.mujoco_warnings = physics_world->mujoco_warnings();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.figures = summary.figures(simulated_s, wall_s);
   for (const ExpectBound& bound : scenario.expect) {

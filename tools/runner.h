@@ -14,6 +14,7 @@
 #include "sim/mujoco_ptr.h"
 #include "sim/robot_cell.h"
 #include "sim/world.h"
+#include "tools/resolved_configuration.h"
 #include "tools/scenario.h"
 
 namespace ltsim::tools {
@@ -42,6 +43,8 @@ struct RunResult {
   std::map<std::string, double> figures;  // summary_figure_names()
   std::vector<ExpectResult> expectations;
   std::vector<std::vector<double>> log;  // rows of log_columns()
+  std::vector<std::string> mujoco_warnings;  // sim::World::mujoco_warnings at the end of the run
+  ResolvedConfiguration configuration;       // the scenario's, as summary.json records it
 
   bool expectations_pass() const;
 };
