@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tools/csv_table.h"
+#include "tools/input_file.h"
 #include "tools/results.h"
 
 namespace ltsim::tools {
@@ -36,14 +37,13 @@ std::string batch_json(const BatchManifest& manifest) {
 }
 
 Loaded<BatchManifest> load_batch_json(const std::string& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    return {std::nullopt,
-            {{path, 0, 0, "", "cannot read the shard's batch.json (ltsim batch writes it beside results.csv)"}}};
+  InputError error;
+  const std::optional<std::string> text = read_input_file(path, kMaxYamlFileBytes, &error);
+  if (!text) {
+    error.message += " (ltsim batch writes batch.json beside results.csv)";
+    return {std::nullopt, {error}};
   }
-  std::stringstream text;
-  text << stream.rdbuf();
-  Loaded<YAML::Node> parsed = parse_yaml_text(text.str(), path);
+  Loaded<YAML::Node> parsed = parse_yaml_text(*text, path);
   if (!parsed.ok()) return {std::nullopt, std::move(parsed.errors)};
   const YAML::Node& root = *parsed.value;
   const auto fail = [&path](const YAML::Node& node, const std::string& key, const std::string& why) {
@@ -123,13 +123,9 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
                      "a shard of another batch than " + inputs.front().csv_path +
                          ": their batch.json files list other scenario files or variant counts"});
     }
-    std::ifstream stream(input.csv_path, std::ios::binary);
-    if (!stream) return failed({input.csv_path, 0, 0, "", "cannot read"});
-    std::stringstream text;
-    text << stream.rdbuf();
     CsvText csv;
     try {
-      csv = parse_csv_text(text.str(), input.csv_path);
+      csv = parse_csv_text(read_input_file(input.csv_path, kMaxCsvFileBytes), input.csv_path);
     } catch (const InputErrorException& e) {
       return failed(e.error());
     }

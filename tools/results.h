@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,16 @@ std::string run_status(const RunResult& result);
 std::string json_string(const std::string& text);
 
 std::string summary_json(const RunResult& result);
+
+// A summary.json read back: the result as results_csv and results_table need it (name, status,
+// failure reason, figures, expect bounds and values, MuJoCo's warnings; no log and no
+// configuration) and the configuration hash it records. Nothing when the text is not a complete
+// summary (not JSON, a figure or the hash missing).
+struct SummaryFile {
+  RunResult result;
+  std::string configuration_sha256;
+};
+std::optional<SummaryFile> parse_summary_json(const std::string& text);
 std::string log_csv(const RunResult& result);
 // `swept_keys`: the columns of swept values, those of the whole batch so that its shards' files
 // have the same columns; a result that does not sweep a key has an empty cell.

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -13,7 +12,9 @@
 #include "tools/batch.h"
 #include "tools/batch_review.h"
 #include "tools/commands.h"
+#include "tools/input_file.h"
 #include "tools/merge.h"
+#include "tools/output_folder.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -27,16 +28,15 @@ namespace fs = std::filesystem;
 std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, bool* had_bad_input) {
   std::vector<std::string> files;
   for (const std::string& path : paths) {
-    if (fs::is_directory(path)) {
-      std::vector<std::string> in_folder;
-      for (const auto& entry : fs::directory_iterator(path)) {
-        const std::string extension = entry.path().extension().string();
-        if (entry.is_regular_file() && (extension == ".yaml" || extension == ".yml")) {
-          in_folder.push_back(entry.path().string());
-        }
+    std::error_code error;
+    if (fs::is_directory(path, error)) {
+      try {
+        const std::vector<std::string> in_folder = input_files_in_folder(path, {".yaml", ".yml"});
+        files.insert(files.end(), in_folder.begin(), in_folder.end());
+      } catch (const InputErrorException& e) {
+        std::cerr << e.what() << '\n';
+        *had_bad_input = true;
       }
-      std::sort(in_folder.begin(), in_folder.end());
-      files.insert(files.end(), in_folder.begin(), in_folder.end());
     } else {
       files.push_back(path);
     }
@@ -65,6 +65,30 @@ std::vector<Scenario> collect_scenarios(const std::vector<std::string>& paths, b
   return scenarios;
 }
 
+// DIR/NAME's result when its summary.json records this scenario's resolved configuration (and
+// log.csv is there when logs are kept): what --resume keeps instead of running it again.
+std::optional<RunResult> kept_result(const fs::path& output_dir, const Scenario& scenario, bool need_log) {
+  const fs::path folder = output_dir / scenario.name;
+  std::error_code error;
+  if (need_log && !fs::is_regular_file(folder / "log.csv", error)) return std::nullopt;
+  std::optional<SummaryFile> summary;
+  try {
+    summary = parse_summary_json(read_input_file((folder / "summary.json").string(), kMaxYamlFileBytes));
+  } catch (const InputErrorException&) {
+    return std::nullopt;  // no summary (or not a readable one): not complete
+  }
+  RunResult kept = result_of(scenario);
+  if (!summary || summary->configuration_sha256 != configuration_sha256(kept.configuration)) return std::nullopt;
+  // What the run gave, from its summary; who it was, from the scenario.
+  RunResult& outcome = summary->result;
+  kept.failed = outcome.failed;
+  kept.failure_reason = std::move(outcome.failure_reason);
+  kept.figures = std::move(outcome.figures);
+  kept.expectations = std::move(outcome.expectations);
+  kept.mujoco_warnings = std::move(outcome.mujoco_warnings);
+  return kept;
+}
+
 struct BatchCommandOptions {
   std::vector<std::string> paths;
   std::string output_dir = "results";
@@ -72,6 +96,7 @@ struct BatchCommandOptions {
   std::string shard;
   bool no_log = false;
   int log_every = 1;
+  bool resume = false;
   BatchReview review;  // batch only
   bool list = false;   // batch only: print the variants, run nothing
 };
@@ -92,6 +117,8 @@ int run_scenarios(const BatchCommandOptions& o) {
   }
   bool had_bad_input = false;
   const std::vector<Scenario> batch = collect_scenarios(o.paths, &had_bad_input);
+  // Nothing left to run: the output folder is not touched.
+  if (had_bad_input && batch.empty()) return kExitBadInput;
   const std::vector<Scenario> scenarios = shard ? select_shard(batch, *shard) : batch;
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
@@ -115,19 +142,39 @@ int run_scenarios(const BatchCommandOptions& o) {
       return run_with_review(scenario, model, options.run, options.output_dir, o.review);
     };
   }
-  const std::vector<RunResult> results =
-      run_batch(scenarios, *scenes, options, std::cerr, ::isatty(STDERR_FILENO) != 0);
   try {
-    fs::create_directories(options.output_dir);
+    check_output_folder(options.output_dir);
+  } catch (const InputErrorException& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  remove_stale_staging(options.output_dir, std::cerr);
+  std::vector<std::optional<RunResult>> kept(scenarios.size());
+  std::vector<Scenario> to_run;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (o.resume) kept[i] = kept_result(options.output_dir, scenarios[i], options.run.keep_log);
+    if (!kept[i]) to_run.push_back(scenarios[i]);
+  }
+  if (o.resume) {
+    std::cerr << "ltsim: --resume: " << scenarios.size() - to_run.size() << " kept, " << to_run.size() << " to run\n";
+  }
+  std::vector<RunResult> ran = run_batch(to_run, *scenes, options, std::cerr, ::isatty(STDERR_FILENO) != 0);
+  // In the order of a full run, so that results.csv is the same as its.
+  std::vector<RunResult> results;
+  auto next_ran = ran.begin();
+  for (std::optional<RunResult>& k : kept) results.push_back(k ? std::move(*k) : std::move(*next_ran++));
+  bool wrote_results = true;
+  try {
     // batch.json first: a results.csv without it is an unfinished shard to `ltsim merge`.
     const std::string shard_text = shard ? o.shard : "1/1";
     write_file_atomically(options.output_dir / "batch.json", batch_json(batch_manifest(batch, shard_text)));
     write_file_atomically(options.output_dir / "results.csv", results_csv(results, swept_keys(batch)));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return kExitBadInput;
+    wrote_results = false;
   }
-  std::cout << results_table(results);
+  std::cout << results_table(results);  // with each run's own failure, e.g. its write error
+  if (!wrote_results) return kExitFailed;
   if (had_bad_input) return kExitBadInput;
   const bool all_pass = std::all_of(results.begin(), results.end(),
                                     [](const RunResult& r) { return run_status(r) == "ok"; });
@@ -138,6 +185,9 @@ void add_output_options(CLI::App* command, BatchCommandOptions* o) {
   command->add_option("-o,--output", o->output_dir, "results folder")->capture_default_str();
   command->add_flag("--no-log", o->no_log, "write summary.json only, no log.csv");
   command->add_option("--log-every", o->log_every, "keep every Nth control sample in log.csv")->capture_default_str();
+  command->add_flag("--resume", o->resume,
+                    "run only the variants without a complete result (DIR/NAME/summary.json of the same "
+                    "configuration)");
 }
 
 }  // namespace
@@ -213,7 +263,7 @@ void add_merge_command(CLI::App& app, int* exit_code) {
       write_file_atomically(*output, *merged.csv);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';
-      *exit_code = kExitBadInput;
+      *exit_code = kExitFailed;
       return;
     }
     *exit_code = kExitOk;

@@ -202,6 +202,7 @@ struct Scenario {
   // from source_file's folder.
   std::string source_file;
   std::string source_yaml;
+  std::string source_sha256;  // of source_file's text as read; a variant keeps its file's
   int name_line = 0;  // the position of `name:`'s value in source_file, for batch-level errors
   int name_column = 0;
 

@@ -155,6 +155,7 @@ Loaded<std::vector<Scenario>> expand_sweep(const Scenario& scenario) {
     }
     if (!variant.ok()) continue;
     variant.value->base_name = scenario.name;
+    variant.value->source_sha256 = scenario.source_sha256;
     variant.value->sweep_point = std::move(point);
     variant.value->variant_index = index;
     variant.value->variant_count = count;

@@ -18,9 +18,9 @@ struct ProcessResult {
   std::string output;  // stdout and stderr together
 };
 
-// `shell_prefix` comes before the command in the shell, e.g. "cd /tmp && LTSIM_DATA=/data ".
-inline ProcessResult run_ltsim(const std::string& arguments, const std::string& shell_prefix = "") {
-  const std::string command = shell_prefix + std::string(LTSIM_BINARY) + " " + arguments + " 2>&1";
+// A /bin/sh command line, e.g. one that sets a limit and then runs ltsim_command(...).
+inline ProcessResult run_shell(const std::string& command_line) {
+  const std::string command = "{ " + command_line + "; } 2>&1";
   ProcessResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -30,6 +30,13 @@ inline ProcessResult run_ltsim(const std::string& arguments, const std::string& 
   const int status = ::pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+inline std::string ltsim_command(const std::string& arguments) { return std::string(LTSIM_BINARY) + " " + arguments; }
+
+// `shell_prefix` comes before the command in the shell, e.g. "cd /tmp && LTSIM_DATA=/data ".
+inline ProcessResult run_ltsim(const std::string& arguments, const std::string& shell_prefix = "") {
+  return run_shell(shell_prefix + ltsim_command(arguments));
 }
 
 inline std::string read_text(const std::filesystem::path& path) {

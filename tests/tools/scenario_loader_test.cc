@@ -3,6 +3,8 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -496,7 +498,9 @@ TEST(LoadScenarioErrors, NamesMustBeFolderSafe) {
             "and _ . = - only");
   const std::string long_name(kMaxNameLength + 1, 'a');
   EXPECT_EQ(error_of("name: " + long_name + "\nduration: 6\n"),
-            "bad.yaml:1:7: error: name: '" + long_name + "' is longer than 255 characters");
+            "bad.yaml:1:7: error: name: '" + long_name +
+                "' is longer than 221 characters, the most that its staging folder .NAME.tmp-PID-N leaves of "
+                "NAME_MAX (255)");
   EXPECT_TRUE(load("name: " + std::string(kMaxNameLength, 'a') + "\nduration: 6\n").ok());
   EXPECT_TRUE(is_folder_safe_name("crash_500_F15"));
   EXPECT_TRUE(is_folder_safe_name("crash__wall.stiffness_N_per_mm=10"));
@@ -652,7 +656,7 @@ TEST(LoadScenarioFile, MissingFileAndSyntaxErrorNameTheFile) {
   const std::string absent = (dir / "absent.yaml").string();
   const Loaded<Scenario> missing = load_scenario_file(absent);
   ASSERT_EQ(missing.errors.size(), 1u);
-  EXPECT_EQ(missing.errors[0].format(), absent + ": error: cannot open file");
+  EXPECT_EQ(missing.errors[0].format(), absent + ": error: cannot open file: " + std::strerror(ENOENT));
 
   write_file(dir / "broken.yaml", "name: t\nwall: {a: 1\n");
   const Loaded<Scenario> broken = load_scenario_file((dir / "broken.yaml").string());
