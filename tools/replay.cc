@@ -58,22 +58,28 @@ std::string read_file(const std::string& path) {
 }
 
 template <class Params>
-Params load_parameters(const std::string& file) {
+Params load_parameters(const std::string& params_yaml, const std::string& file) {
   Params params;
-  YAML::Node mapping;
-  if (!file.empty()) {
-    mapping = load_yaml_file(file);
-    read_parameters(file, mapping, "", &params);
-  }
+  const YAML::Node mapping = load_yaml_text(params_yaml, file);
+  read_parameters(file, mapping, "", &params);
   const std::string problem = params.validate();
   if (!problem.empty()) throw InputErrorException(validation_error_at(file, mapping, "", problem));
   return params;
 }
 
 template <class Controller, class Params>
-ReplayController make(const std::string& params_file) {
-  const Params params = load_parameters<Params>(params_file);
+ReplayController make(const std::string& params_yaml, const std::string& params_file) {
+  const Params params = load_parameters<Params>(params_yaml, params_file);
   return {std::make_unique<Controller>(params), params.Ts};
+}
+
+// Before any file is read, so a misspelt name is the error reported.
+void check_controller_name(const std::string& name) {
+  if (name == "fmod" || name == "impedance") return;
+  std::string message = "unknown controller '" + name + "'";
+  const std::string suggestion = did_you_mean(name, {"fmod", "impedance"});
+  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+  throw InputErrorException({"--controller", 0, 0, "", message + "; use fmod or impedance"});
 }
 
 }  // namespace
@@ -219,14 +225,17 @@ std::vector<ReplayRow> parse_replay_csv(std::string_view text, const std::string
 }
 
 ReplayController make_replay_controller(const std::string& name, const std::string& params_file) {
-  if (name == "fmod") return make<controller::Fmod, controller::FmodParams>(params_file);
-  if (name == "impedance") {
-    return make<controller::Impedance, controller::ImpedanceParams>(params_file);
-  }
-  std::string message = "unknown controller '" + name + "'";
-  const std::string suggestion = did_you_mean(name, {"fmod", "impedance"});
-  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
-  throw InputErrorException({"--controller", 0, 0, "", message + "; use fmod or impedance"});
+  check_controller_name(name);
+  return make_replay_controller_text(name, params_file.empty() ? "" : read_file(params_file),
+                                     params_file);
+}
+
+ReplayController make_replay_controller_text(const std::string& name,
+                                             const std::string& params_yaml,
+                                             const std::string& params_file) {
+  check_controller_name(name);
+  if (name == "fmod") return make<controller::Fmod, controller::FmodParams>(params_yaml, params_file);
+  return make<controller::Impedance, controller::ImpedanceParams>(params_yaml, params_file);
 }
 
 std::optional<InputError> run_replay(controller::ForceController& controller,

@@ -50,6 +50,10 @@ struct ReplayController {
   double Ts = 0.0;  // s, the controller's sample time
 };
 ReplayController make_replay_controller(const std::string& name, const std::string& params_file);
+// The same on the params file's text (empty: the defaults); `params_file` names it in errors.
+ReplayController make_replay_controller_text(const std::string& name,
+                                             const std::string& params_yaml,
+                                             const std::string& params_file);
 
 // Steps the controller once per row into *outputs. Returns the error at the row where the
 // controller reported a non-finite result (the outputs up to then are kept).

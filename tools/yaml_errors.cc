@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <utility>
 
 namespace ltsim::tools {
@@ -75,11 +74,9 @@ std::string unknown_key_message(std::string_view key, const std::vector<std::str
   return message;
 }
 
-YAML::Node load_yaml_file(const std::string& file) {
-  std::ifstream stream(file);
-  if (!stream) throw InputErrorException({file, 0, 0, "", "cannot open file"});
+YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
   try {
-    return YAML::Load(stream);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     const SourcePosition position = from_mark(e.mark);
     throw InputErrorException({file, position.line, position.column, "", e.msg});

@@ -57,8 +57,8 @@ std::string did_you_mean(std::string_view key, const std::vector<std::string>& k
 // "unknown key 'Fmx' (did you mean 'Fmax'?)", or without the parenthesis when nothing is close.
 std::string unknown_key_message(std::string_view key, const std::vector<std::string>& known);
 
-// Parses a YAML file; a missing file or a syntax error becomes an InputErrorException.
-YAML::Node load_yaml_file(const std::string& file);
+// Parses YAML text; a syntax error becomes an InputErrorException. `file` names the text.
+YAML::Node load_yaml_text(const std::string& text, const std::string& file);
 
 // The node's value as a finite double, else InputErrorException naming file, line, column, key.
 double as_finite_double(const std::string& file, const YAML::Node& node,

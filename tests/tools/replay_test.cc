@@ -209,6 +209,28 @@ TEST(MakeReplayController, DefaultsAndParamsFile) {
   }
 }
 
+TEST(MakeReplayController, FromText) {
+  EXPECT_EQ(make_replay_controller_text("impedance", "", "p.yaml").Ts,
+            controller::ImpedanceParams{}.Ts);
+  EXPECT_EQ(make_replay_controller_text("fmod", "Ts: 0.002\n", "p.yaml").Ts, 0.002);
+  // Errors point into the text under the name given for it.
+  try {
+    make_replay_controller_text("fmod", "Ts: 0.002\nFmx: 30\n", "p.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputErrorException& e) {
+    EXPECT_EQ(e.error().file, "p.yaml");
+    EXPECT_EQ(e.error().line, 2);
+    EXPECT_NE(e.error().message.find("did you mean 'Fmax'"), std::string::npos);
+  }
+  try {
+    make_replay_controller_text("fmod", "Ts: [0.002\n", "p.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputErrorException& e) {
+    EXPECT_EQ(e.error().file, "p.yaml");
+    EXPECT_GT(e.error().line, 0);
+  }
+}
+
 TEST(RunReplay, MatchesTheControllerStepByStep) {
   const std::vector<ReplayRow> rows = realistic_rows();
   controller::Fmod replayed{controller::FmodParams{}};
