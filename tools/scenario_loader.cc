@@ -10,6 +10,8 @@
 #include <tuple>
 #include <utility>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "controller/parameters.h"
 #include "sim/robot_model.h"
 
@@ -725,17 +727,55 @@ bool is_folder_safe_name(const std::string& name) {
   });
 }
 
+namespace {
+
+// The mark of a document's first node. Used to ask the parser for one document more, never to
+// loop: yaml-cpp 0.7's LoadAll never returns on "{...}," (jbeder/yaml-cpp#1040), as its parser
+// gives an empty document at the comma without consuming it.
+class FirstNodeMark : public YAML::EventHandler {
+ public:
+  std::optional<YAML::Mark> mark;
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& at, YAML::anchor_t) override { note(at); }
+  void OnAlias(const YAML::Mark& at, YAML::anchor_t) override { note(at); }
+  void OnScalar(const YAML::Mark& at, const std::string&, YAML::anchor_t, const std::string&) override {
+    note(at);
+  }
+  void OnSequenceStart(const YAML::Mark& at, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(at);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& at, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(at);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& at) {
+    if (!mark) mark = at;
+  }
+};
+
+}  // namespace
+
 Loaded<YAML::Node> parse_yaml_text(const std::string& yaml_text, const std::string& file) {
   try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (documents.size() > 1) {
+    const YAML::Node root = YAML::Load(yaml_text);
+    std::istringstream stream(yaml_text);
+    YAML::Parser parser(stream);
+    FirstNodeMark first;
+    FirstNodeMark second;
+    if (parser.HandleNextDocument(first) && parser.HandleNextDocument(second)) {
       // A second document would be ignored: refuse it where it starts.
-      const YAML::Mark mark = documents[1].Mark();
+      const YAML::Mark mark = second.mark.value_or(YAML::Mark::null_mark());
       return failed<YAML::Node>({InputError{file, mark.is_null() ? 0 : mark.line + 1,
                                             mark.is_null() ? 0 : mark.column + 1, "",
                                             "a second YAML document; a scenario file holds one"}});
     }
-    return {documents.empty() ? YAML::Node() : documents.front(), {}};
+    return {root, {}};
   } catch (const YAML::Exception& e) {
     const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
     const int column = e.mark.is_null() ? 0 : e.mark.column + 1;

@@ -257,6 +257,13 @@ std::string errors_of(const std::string& json) {
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+TEST(BaselineFile, ACommaAfterTheFileIsAnErrorNotAHang) {
+  // A JSON typo that made yaml-cpp's LoadAll loop for ever (found by tests/fuzz, reproducer in
+  // tests/fuzz/regressions/baseline_reader): the comma after the closing brace, line 23.
+  std::string json = baseline_text_with("\n}\n", "\n},\n");
+  EXPECT_EQ(errors_of(json), "suite.json:23:2: error: a second YAML document; a scenario file holds one");
+}
+
 TEST(BaselineFile, ErrorsNameFileLineColumnAndKey) {
   // The layout (baseline_json): line 4 holds the first tolerance, its object at column 18 and
   // "absolute"'s value at column 31; the entry opens at 11:5, its figures at 14:18, one a line

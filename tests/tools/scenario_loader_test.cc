@@ -290,6 +290,14 @@ TEST(LoadScenarioErrors, ASecondYamlDocumentIsRefused) {
             "bad.yaml:4:1: error: a second YAML document; a scenario file holds one");
 }
 
+TEST(LoadScenarioErrors, TextAfterAFlowMappingIsRefused) {
+  // yaml-cpp's LoadAll never returned on this (found by tests/fuzz, reproducer in
+  // tests/fuzz/regressions/scenario_loader): the comma is where the next document would start.
+  EXPECT_EQ(error_of("{name: t, duration: 1},\n"),
+            "bad.yaml:1:23: error: a second YAML document; a scenario file holds one");
+  EXPECT_EQ(error_of("[],"), "bad.yaml:1:3: error: a second YAML document; a scenario file holds one");
+}
+
 TEST(LoadScenarioErrors, SyntaxErrorAtItsPosition) {
   // The flow sequence is still open when the file ends, just after line 2's newline.
   EXPECT_EQ(error_of("name: t\nduration: [1, 2\n"),

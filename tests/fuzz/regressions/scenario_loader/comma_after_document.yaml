@@ -1,0 +1,1 @@
+{name: t, duration: 1},
