@@ -9,6 +9,18 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# The fuzz tree (README "Fuzzing"): tests/fuzz's libFuzzer targets instead of the tests, with
+# coverage, ASan and UBSan on every library they link.
+option(LTSIM_FUZZ "build the libFuzzer targets of tests/fuzz (clang only) instead of the tests" OFF)
+if(LTSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LTSIM_FUZZ=ON needs clang++: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every dependency is a Debian package installed by tools/setup.sh; nothing is fetched here.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco 2.2 REQUIRED)
@@ -28,4 +40,8 @@ include(GoogleTest)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(tools)
-add_subdirectory(tests)
+if(LTSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(tests)
+endif()

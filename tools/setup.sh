@@ -8,6 +8,8 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
   libosmesa6-dev zlib1g-dev ffmpeg
   libgtest-dev googletest libbenchmark-dev
+  # the fuzz targets: clang 14 and its libFuzzer, ASan and UBSan runtimes (libclang_rt.*)
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

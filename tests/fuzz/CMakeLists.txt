@@ -1,0 +1,29 @@
+# One libFuzzer target per reader (README "Fuzzing"). Only in a clang tree configured with
+# -DLTSIM_FUZZ=ON, where everything is compiled with coverage, ASan and UBSan.
+#
+# The readers' sources and what they call, not all of tools/ and sim/: the simulator, the
+# renderer and the batch code would only lengthen the instrumented build. A link error here names
+# a function a reader has come to call: add the file that defines it.
+add_library(ltsim_fuzz_readers STATIC
+  ${PROJECT_SOURCE_DIR}/tools/csv_table.cc
+  ${PROJECT_SOURCE_DIR}/tools/regress.cc
+  ${PROJECT_SOURCE_DIR}/tools/replay.cc
+  ${PROJECT_SOURCE_DIR}/tools/scenario.cc
+  ${PROJECT_SOURCE_DIR}/tools/scenario_loader.cc
+  ${PROJECT_SOURCE_DIR}/tools/sweep.cc
+  ${PROJECT_SOURCE_DIR}/tools/yaml_errors.cc
+  ${PROJECT_SOURCE_DIR}/sim/atomic_file.cc
+  ${PROJECT_SOURCE_DIR}/sim/robot_model.cc)
+target_include_directories(ltsim_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ltsim_fuzz_readers PUBLIC ltsim_controller mujoco::mujoco yaml-cpp CLI11::CLI11)
+target_compile_definitions(ltsim_fuzz_readers PRIVATE LTSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+file(GLOB LTSIM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)
+add_custom_target(fuzz)
+foreach(source ${LTSIM_FUZZ_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ltsim_fuzz_readers)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzz ${name})
+endforeach()
