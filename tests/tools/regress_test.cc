@@ -261,7 +261,7 @@ TEST(BaselineFile, ACommaAfterTheFileIsAnErrorNotAHang) {
   // A JSON typo that made yaml-cpp's LoadAll loop for ever (found by tests/fuzz, reproducer in
   // tests/fuzz/regressions/baseline_reader): the comma after the closing brace, line 23.
   std::string json = baseline_text_with("\n}\n", "\n},\n");
-  EXPECT_EQ(errors_of(json), "suite.json:23:2: error: a second YAML document; a scenario file holds one");
+  EXPECT_EQ(errors_of(json), "suite.json:23:2: error: a second YAML document; a scenario file holds one\n");
 }
 
 TEST(BaselineFile, ErrorsNameFileLineColumnAndKey) {

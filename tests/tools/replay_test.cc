@@ -209,6 +209,15 @@ TEST(MakeReplayController, DefaultsAndParamsFile) {
   }
 }
 
+TEST(MakeReplayController, MissingParamsFile) {
+  try {
+    make_replay_controller("fmod", "/nonexistent/ltsim/p.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputErrorException& e) {
+    EXPECT_EQ(e.error().format(), "/nonexistent/ltsim/p.yaml: error: cannot open file");
+  }
+}
+
 TEST(MakeReplayController, FromText) {
   EXPECT_EQ(make_replay_controller_text("impedance", "", "p.yaml").Ts,
             controller::ImpedanceParams{}.Ts);

@@ -2,9 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-
 namespace ltsim::tools {
 namespace {
 
@@ -122,20 +119,11 @@ TEST(ValidationErrorAt, PointsAtTheKeysValue) {
             "p.yaml: error: Ts: must be > 0 (got 0) (not set in this file)");
 }
 
-TEST(LoadYamlFile, MissingFileAndSyntaxError) {
-  const InputError missing =
-      expect_input_error([] { load_yaml_file("/nonexistent/ltsim/p.yaml"); });
-  EXPECT_EQ(missing.format(), "/nonexistent/ltsim/p.yaml: error: cannot open file");
-
-  const std::string path = ::testing::TempDir() + "yaml_errors_test_bad.yaml";
-  {
-    std::ofstream out(path);
-    out << "a: 1\nb: [1, 2\n";  // unterminated flow sequence
-  }
-  const InputError syntax = expect_input_error([&] { load_yaml_file(path); });
-  EXPECT_EQ(syntax.file, path);
-  EXPECT_GE(syntax.line, 2);
-  std::remove(path.c_str());
+TEST(LoadYamlText, SyntaxErrorAtItsPositionInTheNamedFile) {
+  // The flow sequence is still open when the text ends, just after line 2's newline.
+  const InputError syntax = expect_input_error([] { load_yaml_text("a: 1\nb: [1, 2\n", "p.yaml"); });
+  EXPECT_EQ(syntax.format(), "p.yaml:3:1: error: end of sequence flow not found");
+  EXPECT_EQ(load_yaml_text("a: 1\n", "p.yaml")["a"].as<int>(), 1);
 }
 
 }  // namespace
