@@ -35,7 +35,8 @@ make_seeds() {
     csv_reader)
       # A short rigid-model run's log: its head as a log.csv, its forces as a replay input.
       rm -rf "$out/seed_run"
-      "$ltsim" run "$root/scenarios/ch4_sim1_crash_10_F1_rigid.yaml" -o "$out/seed_run" > /dev/null
+      "$ltsim" run "$root/scenarios/ch4_sim1_crash_10_F1_rigid.yaml" -o "$out/seed_run" \
+        > "$out/seed_run.log" 2>&1 || { cat "$out/seed_run.log" >&2; exit 1; }
       local log
       log=$(find "$out/seed_run" -name log.csv | head -n 1)
       head -n 6 "$log" > "$dir/log.csv"
