@@ -76,8 +76,7 @@ std::string unknown_key_message(std::string_view key, const std::vector<std::str
   return message;
 }
 
-YAML::Node load_yaml_file(const std::string& file) {
-  const std::string text = read_input_file(file, kMaxYamlFileBytes);
+YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
