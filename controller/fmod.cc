@@ -59,18 +59,36 @@ std::string FmodParams::validate() const {
     if (!std::isfinite(value)) return parameter_error(field.name, "must be a finite number", value);
   }
   // Divisors of the update must be > 0; mass == 0 is the thesis's "no impedance" case (dv = 0).
+  // The ranges keep every command finite and every rule meaningful (README, "Controller
+  // parameter bounds").
+  const char* force = "a force threshold above 10 kN means nothing for this arm";
+  const char* fraction = "a factor or fraction of one";
   return first_error({
-      require_positive("Ts", Ts),
-      require_positive("Tfilter", Tfilter),
-      require_positive("nbrsamples", nbrsamples),
-      require_positive("nslim", nslim),
+      require_within("Ts", Ts, kMinTs_s, kMaxTs_s, "timing.Ts's range"),
+      require_within("Tfilter", Tfilter, Ts, 1000.0,
+                     "below Ts the filter's factor 1 - Ts/Tfilter turns negative and oscillates"),
+      require_within("nbrsamples", nbrsamples, 1.0, kMaxSamples, "beta's 0 -> 1 in whole samples"),
+      require_within("nslim", nslim, 1.0, kMaxSamples, "a braking horizon in samples"),
       require_positive("dfilt_slow", dfilt_slow),
       require_positive("difflim_divisor", difflim_divisor),
       require_non_negative("mass", mass),
+      mass > 0.0 ? require_stable_impedance(Ts, damping, mass) : std::string(),
       require_non_negative("damping", damping),
       require_non_negative("stiffness", stiffness),
       require_non_negative("max_dv_change", max_dv_change),
-      require_non_negative("dvmax", dvmax),
+      require_within("dvmax", dvmax, 0.0, kMaxDvmax_mm_s, "the IRB 140's maximum TCP speed"),
+      require_within("Fmax", Fmax, 0.01, kMaxForce_N,
+                     "F2's weight |F2|/Fmax needs Fmax above a sensor's resolution, 0.01 N"),
+      require_within("F2lim", F2lim, 0.0, kMaxForce_N, force),
+      require_within("F2lim2", F2lim2, 0.0, kMaxForce_N, force),
+      require_within("difflim", difflim, 0.0, kMaxForce_N, force),
+      require_within("breaklim", breaklim, 0.0, kMaxForce_N, force),
+      require_within("difflim_above_F2", difflim_above_F2, 0.0, kMaxForce_N, force),
+      require_within("F1_small", F1_small, 0.0, kMaxForce_N, force),
+      require_within("F2_active", F2_active, 0.0, kMaxForce_N, force),
+      require_within("stoprate", stoprate, 0.0, 1.0, fraction),
+      require_within("stoprate2", stoprate2, 0.0, 1.0, fraction),
+      require_within("beta_restrict", beta_restrict, 0.0, 1.0, "beta lies in [0, 1]"),
   });
 }
 

@@ -19,14 +19,12 @@ const std::vector<ParameterField<ImpedanceParams>>& ImpedanceParams::fields() {
 }
 
 std::string ImpedanceParams::validate() const {
-  std::string error = first_error({require_positive("Ts", Ts), require_positive("mass", mass),
-                                   require_non_negative("damping", damping),
-                                   require_non_negative("stiffness", stiffness),
-                                   require_positive("dvmax", dvmax)});
-  // A denormal mass would make Ts/m overflow to Inf and the update NaN.
-  if (error.empty() && !std::isfinite(Ts / mass)) {
-    error = parameter_error("mass", "is too small: Ts/mass is not finite", mass);
-  }
+  std::string error = first_error(
+      {require_within("Ts", Ts, kMinTs_s, kMaxTs_s, "timing.Ts's range"),
+       require_positive("mass", mass), require_non_negative("damping", damping),
+       require_non_negative("stiffness", stiffness), require_positive("dvmax", dvmax),
+       require_within("dvmax", dvmax, 0.0, kMaxDvmax_mm_s, "the IRB 140's maximum TCP speed")});
+  if (error.empty()) error = require_stable_impedance(Ts, damping, mass);
   return error;
 }
 

@@ -32,6 +32,25 @@ std::string require_one_of(const char* key, double value, std::initializer_list<
   return parameter_error(key, message.c_str(), value);
 }
 
+std::string require_within(const char* key, double value, double min, double max, const char* why) {
+  if (std::isfinite(value) && value >= min && value <= max) return {};
+  char message[200];
+  std::snprintf(message, sizeof message, "must be in [%g, %g]: %s", min, max, why);
+  return parameter_error(key, message, value);
+}
+
+std::string require_stable_impedance(double Ts, double damping, double mass) {
+  if (mass < kMinMass) {
+    return parameter_error("mass", "must be >= 1e-06 (1 g; below it Ts/mass·F overflows)", mass);
+  }
+  if (Ts * damping / mass < 2.0) return {};
+  char message[200];
+  std::snprintf(message, sizeof message,
+                "must be > Ts·damping/2 = %g: the discrete impedance diverges for Ts·damping/mass >= 2",
+                Ts * damping / 2.0);
+  return parameter_error("mass", message, mass);
+}
+
 std::string first_error(std::initializer_list<std::string> errors) {
   for (const std::string& error : errors) {
     if (!error.empty()) return error;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/controller/validate_testing.h"
+
 namespace ltsim::controller {
 namespace {
 
@@ -145,6 +147,28 @@ TEST(FmodParams, ValidateRejectsUnusableValues) {
   params = FmodParams{};
   params.F2lim = std::nan("");
   EXPECT_EQ(params.validate().rfind("F2lim: must be a finite number", 0), 0u) << params.validate();
+}
+
+// Issue 13: mass 1e-300 and dvmax 1e300 gave +-1e300 mm/s commands. Each range keeps the
+// commands finite and the rules meaningful (controller/parameter_checks.h).
+TEST(FmodParams, ValidateKeepsEveryCommandFinite) {
+  EXPECT_EQ(rejected_key<FmodParams>("mass", 1e-300), "mass");
+  EXPECT_EQ(rejected_key<FmodParams>("mass", 1e-6), "");
+  // Ts·damping/mass = 0.004 · 0.1 / 0.0002 = 2: the impedance's factor on dv reaches -1.
+  EXPECT_EQ(rejected_key<FmodParams>("mass", 0.0002), "mass");
+  EXPECT_EQ(rejected_key<FmodParams>("mass", 0.000201), "");
+  EXPECT_EQ(rejected_key<FmodParams>("dvmax", 1e300), "dvmax");
+  EXPECT_EQ(rejected_key<FmodParams>("dvmax", 2500.0), "");
+  EXPECT_EQ(rejected_key<FmodParams>("Fmax", 1e-300), "Fmax");
+  EXPECT_EQ(rejected_key<FmodParams>("Fmax", 1e5), "Fmax");
+  EXPECT_EQ(rejected_key<FmodParams>("breaklim", 1e300), "breaklim");
+  EXPECT_EQ(rejected_key<FmodParams>("Tfilter", 0.5 * kThesis.Ts), "Tfilter");  // factor 1 - Ts/Tfilter < 0
+  EXPECT_EQ(rejected_key<FmodParams>("Tfilter", kThesis.Ts), "");
+  EXPECT_EQ(rejected_key<FmodParams>("nbrsamples", 0.5), "nbrsamples");
+  EXPECT_EQ(rejected_key<FmodParams>("stoprate", 1.5), "stoprate");
+  EXPECT_EQ(rejected_key<FmodParams>("stoprate2", -0.1), "stoprate2");
+  EXPECT_EQ(rejected_key<FmodParams>("beta_restrict", 2.0), "beta_restrict");
+  EXPECT_EQ(rejected_key<FmodParams>("Ts", 1.0), "Ts");
 }
 
 // ---------------------------------------------------------------------------------------------

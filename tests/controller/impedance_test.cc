@@ -164,6 +164,11 @@ TEST(ImpedanceParams, ValidateNamesTheKey) {
   EXPECT_EQ(rejected_key<ImpedanceParams>("stiffness", std::nan("")), "stiffness");
   EXPECT_EQ(rejected_key<ImpedanceParams>("dvmax", 0.0), "dvmax");
   EXPECT_EQ(rejected_key<ImpedanceParams>("damping", 0.0), "");  // a pure mass is usable
+  // V(k) = V(k-1)·(1 - Ts·d/m) + ...: Ts·d/m = 0.004 · 5 / 0.01 = 2 puts the factor at -1.
+  EXPECT_EQ(rejected_key<ImpedanceParams>("damping", 5.0), "mass");
+  EXPECT_EQ(rejected_key<ImpedanceParams>("damping", 4.99), "");
+  EXPECT_EQ(rejected_key<ImpedanceParams>("dvmax", 1e300), "dvmax");
+  EXPECT_EQ(rejected_key<ImpedanceParams>("Ts", 1e-5), "Ts");
 }
 
 }  // namespace

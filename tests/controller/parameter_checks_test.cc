@@ -33,5 +33,20 @@ TEST(ParameterChecks, FirstErrorIsTheFirstNonEmpty) {
   EXPECT_EQ(first_error({"", ""}), "");
 }
 
+TEST(ParameterChecks, WithinNamesTheBoundsAndTheirReason) {
+  EXPECT_EQ(require_within("dvmax", 100.0, 0.0, 2500.0, "why"), "");
+  EXPECT_EQ(require_within("dvmax", 2500.0, 0.0, 2500.0, "why"), "");
+  EXPECT_EQ(require_within("dvmax", 1e300, 0.0, 2500.0, "the arm's top speed"),
+            "dvmax: must be in [0, 2500]: the arm's top speed (got 1e+300)");
+  EXPECT_NE(require_within("dvmax", std::nan(""), 0.0, 2500.0, "why"), "");
+}
+
+TEST(ParameterChecks, StableImpedanceNeedsTsDampingOverMassBelowTwo) {
+  EXPECT_EQ(require_stable_impedance(0.004, 0.1, 0.01), "");  // the thesis's 0.04
+  EXPECT_EQ(require_stable_impedance(0.004, 0.0, kMinMass), "");
+  EXPECT_EQ(require_stable_impedance(0.004, 1.0, 0.002).rfind("mass: must be > Ts·damping/2 = 0.002", 0), 0u);
+  EXPECT_EQ(require_stable_impedance(0.004, 0.0, 1e-300).rfind("mass: must be >= 1e-06", 0), 0u);
+}
+
 }  // namespace
 }  // namespace ltsim::controller
