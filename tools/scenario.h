@@ -8,6 +8,7 @@
 // pushing the handle in +x gives F1x > 0 and a wall met while moving in +x gives F2x < 0.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,6 +21,7 @@
 #include "controller/border_impedance.h"
 #include "controller/fmod.h"
 #include "controller/impedance.h"
+#include "controller/parameter_checks.h"
 
 namespace ltsim::tools {
 
@@ -75,11 +77,17 @@ struct ScaledForceProfile {
 //   the delay line holds that many commands.
 // - duration up to one hour: at the default timing that is 900,000 samples and a log of about
 //   480 MB; longer runs are a mistake far more often than an intent.
-constexpr double kMinTs_s = 1e-4;
-constexpr double kMaxTs_s = 0.1;
+constexpr double kMinTs_s = controller::kMinTs_s;
+constexpr double kMaxTs_s = controller::kMaxTs_s;
 constexpr double kMinPhysicsDt_s = 1e-5;
 constexpr long long kMaxDelaySamples = 250;
 constexpr double kMaxDuration_s = 3600.0;
+// Seeds up to 2^53: every integer up to there is exact in the double the loader reads.
+constexpr long long kMaxSeed = 9007199254740992LL;
+// A sweep's variant count, checked as it is multiplied: each variant is a loaded scenario held in
+// memory before any runs (about 10 KB each; see scenarios/README.md), and 100,000 runs of the
+// shortest shipped scenario are already hours of a 2-core machine.
+constexpr std::size_t kMaxSweepVariants = 100000;
 
 struct Timing {
   double Ts_s = 0.004;           // control sample time
@@ -94,6 +102,8 @@ struct Timing {
 // 0.5 ms physics step; MuJoCo integrates joint springs explicitly, and stiffer arms were measured
 // to chatter numerically (30,000 N/mm: 10 contact losses on ch4_sim5 where 10,000 has 2).
 constexpr double kMaxArmStiffness_N_per_mm = 10000.0;
+// The shipped scene's arm as it is: its softest TCP axis at the default pose.
+constexpr double kSceneArmStiffness_N_per_mm = 1000.0;
 
 // How the robot is simulated: the IRB 140 in MuJoCo (sim::World), or the thesis's rigid arm with
 // its spring wall (sim::RigidCell, thesis Fig 4.6), which takes only the start pose from the scene.

@@ -147,25 +147,25 @@ class Reader {
                   "must be in [" + format_number(min) + ", " + format_number(max) + "]");
   }
 
-  std::optional<long long> integer_at_least(const Field& f, long long min) {
-    return integer_within(f, min, std::numeric_limits<long long>::max());
-  }
+  // A whole number, range-checked as a double before the conversion so that nothing wraps:
+  // 4294967297 is refused, not taken as 1. Bounds must be within 2^53, where doubles are exact.
   std::optional<long long> integer_within(const Field& f, long long min, long long max) {
     if (!f.present()) return std::nullopt;
-    long long value = 0;
-    if (!f.node.IsScalar() || !YAML::convert<long long>::decode(f.node, value)) {
+    double value = 0.0;
+    if (!f.node.IsScalar() || !YAML::convert<double>::decode(f.node, value) ||
+        !std::isfinite(value) || std::floor(value) != value) {
       error(f.node, f.path, "expected an integer" + got(f.node));
       return std::nullopt;
     }
-    if (value < min) {
+    if (value < static_cast<double>(min)) {
       error(f.node, f.path, "must be >= " + std::to_string(min) + got(f.node));
       return std::nullopt;
     }
-    if (value > max) {
+    if (value > static_cast<double>(max)) {
       error(f.node, f.path, "must be <= " + std::to_string(max) + got(f.node));
       return std::nullopt;
     }
-    return value;
+    return static_cast<long long>(value);
   }
 
   std::optional<bool> boolean(const Field& f) {
@@ -668,7 +668,7 @@ void read_scenario(Reader& r, const YAML::Node& root, Scenario* s) {
   // Profile times are checked against the duration only when it is valid.
   const std::optional<double> duration_s =
       s->duration_s > 0.0 ? std::optional<double>(s->duration_s) : std::nullopt;
-  if (const auto seed = r.integer_at_least(field(root, "", "seed"), 0)) {
+  if (const auto seed = r.integer_within(field(root, "", "seed"), 0, kMaxSeed)) {
     s->seed = static_cast<std::uint64_t>(*seed);
   }
   const YAML::Node robot = root["robot"];
@@ -727,19 +727,9 @@ bool is_folder_safe_name(const std::string& name) {
 
 Loaded<YAML::Node> parse_yaml_text(const std::string& yaml_text, const std::string& file) {
   try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (documents.size() > 1) {
-      // A second document would be ignored: refuse it where it starts.
-      const YAML::Mark mark = documents[1].Mark();
-      return failed<YAML::Node>({InputError{file, mark.is_null() ? 0 : mark.line + 1,
-                                            mark.is_null() ? 0 : mark.column + 1, "",
-                                            "a second YAML document; a scenario file holds one"}});
-    }
-    return {documents.empty() ? YAML::Node() : documents.front(), {}};
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
-    return failed<YAML::Node>({InputError{file, line, column, "", e.msg}});
+    return {parse_one_yaml_document(yaml_text, file), {}};
+  } catch (const InputErrorException& e) {
+    return failed<YAML::Node>({e.error()});
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -97,66 +98,121 @@ std::string variant_name(const std::string& base_name, const SweepPoint& point) 
   return name;
 }
 
+namespace {
+
+// The variant with value digits[a] on each axis a: appended to *variants, or its errors to *errors.
+// False when the scenario's own text no longer parses (its errors replace *errors).
+bool load_variant(const Scenario& scenario, const std::vector<std::size_t>& digits,
+                  std::vector<Scenario>* variants, std::vector<InputError>* errors,
+                  std::vector<std::string>* seen_errors) {
+  // A fresh parse per variant: YAML::Clone drops the marks that errors are reported at.
+  Loaded<YAML::Node> parsed = parse_yaml_text(scenario.source_yaml, scenario.source_file);
+  if (!parsed.ok()) {
+    *errors = std::move(parsed.errors);
+    return false;
+  }
+  const YAML::Node root = *parsed.value;
+  // In scenario.sweep's order, which the loader took from this same document.
+  std::vector<SweepEntry> entries;
+  for (const SweepAxis& axis : scenario.sweep) {
+    for (const auto& entry : root["sweep"]) {
+      if (entry.first.Scalar() == axis.key_path) {
+        entries.push_back({axis.key_path, entry.first, entry.second});
+      }
+    }
+  }
+  SweepPoint point(scenario.sweep.size());
+  std::vector<YAML::Node> values(scenario.sweep.size());
+  for (std::size_t a = 0; a < scenario.sweep.size(); ++a) {
+    point[a] = {scenario.sweep[a].key_path, scenario.sweep[a].values[digits[a]]};
+    values[a] = entries[a].values[digits[a]];
+  }
+  const std::string name = variant_name(scenario.name, point);
+
+  YAML::Node document = root;
+  document.remove("sweep");
+  document["name"] = name;
+  bool applied = true;
+  for (std::size_t a = 0; a < entries.size(); ++a) {
+    const std::string problem = set_at_key_path(document, entries[a].key_path, values[a]);
+    if (problem.empty()) continue;
+    InputError error = error_at(scenario.source_file, entries[a].key,
+                                join_key_path("sweep", entries[a].key_path), problem);
+    append_unique(errors, error, seen_errors, error.format());
+    applied = false;
+  }
+  if (!applied) return true;
+
+  YAML::Emitter emitter;
+  emitter << document;
+  Loaded<Scenario> variant = load_scenario_document(document, scenario.source_file,
+                                                    std::string(emitter.c_str()) + "\n");
+  for (const InputError& error : variant.errors) {
+    // One report per place and key: a problem such as a too long variant name shows in every
+    // variant with another text.
+    const std::string place = std::to_string(error.line) + ":" + std::to_string(error.column) + ":" + error.key_path;
+    append_unique(errors, attribute(error, entries, name), seen_errors, place);
+  }
+  if (!variant.ok()) return true;
+  variant.value->base_name = scenario.name;
+  variant.value->sweep_point = std::move(point);
+  variants->push_back(std::move(*variant.value));
+  return true;
+}
+
+// The grid's size, or nothing once it passes kMaxSweepVariants (64 keys of 2 values would
+// overflow a size_t to 0).
+std::optional<std::size_t> variant_count(const std::vector<SweepAxis>& sweep) {
+  std::size_t count = 1;
+  for (const SweepAxis& axis : sweep) {
+    if (axis.values.size() > kMaxSweepVariants / count) return std::nullopt;
+    count *= axis.values.size();
+  }
+  return count;
+}
+
+}  // namespace
+
 Loaded<std::vector<Scenario>> expand_sweep(const Scenario& scenario) {
   if (scenario.sweep.empty()) return {std::vector<Scenario>{scenario}, {}};
-  std::size_t count = 1;
-  for (const SweepAxis& axis : scenario.sweep) count *= axis.values.size();
-
   std::vector<Scenario> variants;
   std::vector<InputError> errors;
   std::vector<std::string> seen_errors;
-  for (std::size_t index = 0; index < count; ++index) {
-    // A fresh parse per variant: YAML::Clone drops the marks that errors are reported at.
+  const std::size_t axes = scenario.sweep.size();
+  const std::optional<std::size_t> count = variant_count(scenario.sweep);
+  if (count) {
+    for (std::size_t index = 0; index < *count; ++index) {
+      // Mixed-radix digits of index, the last axis varying fastest.
+      std::vector<std::size_t> digits(axes);
+      std::size_t rest = index;
+      for (std::size_t a = axes; a-- > 0;) {
+        digits[a] = rest % scenario.sweep[a].values.size();
+        rest /= scenario.sweep[a].values.size();
+      }
+      if (!load_variant(scenario, digits, &variants, &errors, &seen_errors)) {
+        return {std::nullopt, std::move(errors)};
+      }
+    }
+  } else {
     Loaded<YAML::Node> parsed = parse_yaml_text(scenario.source_yaml, scenario.source_file);
     if (!parsed.ok()) return {std::nullopt, std::move(parsed.errors)};
-    const YAML::Node root = *parsed.value;
-    // In scenario.sweep's order, which the loader took from this same document.
-    std::vector<SweepEntry> entries;
+    std::string sizes;
     for (const SweepAxis& axis : scenario.sweep) {
-      for (const auto& entry : root["sweep"]) {
-        if (entry.first.Scalar() == axis.key_path) {
-          entries.push_back({axis.key_path, entry.first, entry.second});
+      sizes += (sizes.empty() ? "" : " x ") + std::to_string(axis.values.size());
+    }
+    errors.push_back(error_at(scenario.source_file, (*parsed.value)["sweep"], "sweep",
+                              "more than " + std::to_string(kMaxSweepVariants) + " variants (" +
+                                  sizes + "); split the sweep into several files"));
+    // Still check every key and value: each value once, with the other axes at their first.
+    for (std::size_t a = 0; a < axes; ++a) {
+      for (std::size_t v = a == 0 ? 0 : 1; v < scenario.sweep[a].values.size(); ++v) {
+        std::vector<std::size_t> digits(axes, 0);
+        digits[a] = v;
+        if (!load_variant(scenario, digits, &variants, &errors, &seen_errors)) {
+          return {std::nullopt, std::move(errors)};
         }
       }
     }
-    // Mixed-radix digits of index, the last axis varying fastest.
-    SweepPoint point(scenario.sweep.size());
-    std::vector<YAML::Node> values(scenario.sweep.size());
-    std::size_t rest = index;
-    for (std::size_t a = scenario.sweep.size(); a-- > 0;) {
-      const SweepAxis& axis = scenario.sweep[a];
-      const std::size_t digit = rest % axis.values.size();
-      rest /= axis.values.size();
-      point[a] = {axis.key_path, axis.values[digit]};
-      values[a] = entries[a].values[digit];
-    }
-    const std::string name = variant_name(scenario.name, point);
-
-    YAML::Node document = root;
-    document.remove("sweep");
-    document["name"] = name;
-    bool applied = true;
-    for (std::size_t a = 0; a < entries.size(); ++a) {
-      const std::string problem = set_at_key_path(document, entries[a].key_path, values[a]);
-      if (problem.empty()) continue;
-      InputError error = error_at(scenario.source_file, entries[a].key,
-                                  join_key_path("sweep", entries[a].key_path), problem);
-      append_unique(&errors, error, &seen_errors, error.format());
-      applied = false;
-    }
-    if (!applied) continue;
-
-    YAML::Emitter emitter;
-    emitter << document;
-    Loaded<Scenario> variant = load_scenario_document(document, scenario.source_file,
-                                                      std::string(emitter.c_str()) + "\n");
-    for (const InputError& error : variant.errors) {
-      append_unique(&errors, attribute(error, entries, name), &seen_errors, error.format());
-    }
-    if (!variant.ok()) continue;
-    variant.value->base_name = scenario.name;
-    variant.value->sweep_point = std::move(point);
-    variants.push_back(std::move(*variant.value));
   }
   if (!errors.empty()) {
     std::stable_sort(errors.begin(), errors.end(), [](const InputError& a, const InputError& b) {

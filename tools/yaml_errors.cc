@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <utility>
 
 namespace ltsim::tools {
@@ -75,15 +76,29 @@ std::string unknown_key_message(std::string_view key, const std::vector<std::str
   return message;
 }
 
-YAML::Node load_yaml_file(const std::string& file) {
-  std::ifstream stream(file);
-  if (!stream) throw InputErrorException({file, 0, 0, "", "cannot open file"});
+YAML::Node parse_one_yaml_document(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(stream);
-  } catch (const YAML::ParserException& e) {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
     const SourcePosition position = from_mark(e.mark);
     throw InputErrorException({file, position.line, position.column, "", e.msg});
   }
+  if (documents.size() > 1) {
+    // A second document would be ignored: refuse it where it starts.
+    const SourcePosition position = from_mark(documents[1].Mark());
+    throw InputErrorException({file, position.line, position.column, "",
+                               "a second YAML document; the file must hold one"});
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+YAML::Node load_yaml_file(const std::string& file) {
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) throw InputErrorException({file, 0, 0, "", "cannot open file"});
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return parse_one_yaml_document(text.str(), file);
 }
 
 double as_finite_double(const std::string& file, const YAML::Node& node,

@@ -57,7 +57,11 @@ std::string did_you_mean(std::string_view key, const std::vector<std::string>& k
 // "unknown key 'Fmx' (did you mean 'Fmax'?)", or without the parenthesis when nothing is close.
 std::string unknown_key_message(std::string_view key, const std::vector<std::string>& known);
 
-// Parses a YAML file; a missing file or a syntax error becomes an InputErrorException.
+// The one YAML document of `text` (null when empty); a syntax error or a second document (which
+// would be ignored) is an InputErrorException.
+YAML::Node parse_one_yaml_document(const std::string& text, const std::string& file);
+
+// parse_one_yaml_document of a file's text; a missing file is an InputErrorException too.
 YAML::Node load_yaml_file(const std::string& file);
 
 // The node's value as a finite double, else InputErrorException naming file, line, column, key.

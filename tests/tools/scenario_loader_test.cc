@@ -285,9 +285,50 @@ TEST(LoadScenarioErrors, TimingAndDurationOutsideTheirBounds) {
   EXPECT_EQ(scenario_of("name: t\nduration: 3600\n").duration_s, kMaxDuration_s);
 }
 
+// Integers are range-checked as numbers before any conversion, and must be whole.
+TEST(LoadScenarioErrors, IntegersAreWholeNumbersWithinTheirBounds) {
+  // "seed: " is 6 characters.
+  EXPECT_EQ(error_of(kHead + "seed: 1e300\n"), "bad.yaml:3:7: error: seed: must be <= 9007199254740992 (got 1e300)");
+  EXPECT_EQ(error_of(kHead + "seed: 18446744073709551617\n"),
+            "bad.yaml:3:7: error: seed: must be <= 9007199254740992 (got 18446744073709551617)");
+  EXPECT_EQ(error_of(kHead + "seed: .inf\n"), "bad.yaml:3:7: error: seed: expected an integer (got .inf)");
+  EXPECT_EQ(error_of(kHead + "seed: 2.5e0\n"), "bad.yaml:3:7: error: seed: expected an integer (got 2.5e0)");
+  EXPECT_EQ(error_of(kHead + "timing: {delay_samples: 4294967295}\n"),
+            "bad.yaml:3:25: error: timing.delay_samples: must be <= 250 (got 4294967295)");
+  EXPECT_EQ(error_of(kHead + "timing: {delay_samples: -4294967295}\n"),
+            "bad.yaml:3:25: error: timing.delay_samples: must be >= 0 (got -4294967295)");
+  // A whole number written as a float is the integer it is.
+  EXPECT_EQ(scenario_of(kHead + "seed: 1e3\n").seed, 1000u);
+  EXPECT_EQ(scenario_of(kHead + "seed: 9007199254740992\n").seed, 9007199254740992u);
+  EXPECT_EQ(scenario_of(kHead + "timing: {delay_samples: 2.0}\n").timing.delay_samples, 2);
+}
+
+// Issue 13: mass 1e-300 or dvmax 1e300 gave +-1e300 mm/s commands. The controllers' ranges keep
+// every command finite (controller/parameter_checks.h).
+TEST(LoadScenarioErrors, ControllerParametersOutsideTheirPhysicalRanges) {
+  // "controller: {params: {" is 22 characters.
+  EXPECT_EQ(error_of(kHead + "controller: {params: {mass: 1e-300}}\n"),
+            "bad.yaml:3:29: error: controller.params.mass: must be >= 1e-06 (1 g; below it Ts/mass·F overflows) "
+            "(got 1e-300)");
+  EXPECT_EQ(error_of(kHead + "controller: {params: {dvmax: 1e300}}\n"),
+            "bad.yaml:3:30: error: controller.params.dvmax: must be in [0, 2500]: the IRB 140's maximum TCP "
+            "speed (got 1e+300)");
+  // Ts·damping/mass = 0.004 · 10 / 0.01 = 4 >= 2: the discrete impedance diverges.
+  const std::string diverges = error_of(kHead + "controller: {type: impedance, params: {damping: 10}}\n");
+  EXPECT_NE(diverges.find("controller.params.mass: must be > Ts·damping/2 = 0.02"), std::string::npos) << diverges;
+  EXPECT_NE(error_of(kHead + "controller: {params: {Tfilter: 0.001}}\n").find("controller.params.Tfilter: must be in"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHead + "controller: {params: {stoprate: 1.5}}\n").find("controller.params.stoprate: must be in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHead + "controller: {params: {Fmax: 1e-300}}\n").find("controller.params.Fmax: must be in [0.01, 10000]"),
+            std::string::npos);
+  // The thesis's values pass (the defaults), and so does the stability bound's edge below 2.
+  EXPECT_TRUE(load(kHead + "controller: {type: impedance, params: {mass: 0.0201, damping: 10}}\n").ok());
+}
+
 TEST(LoadScenarioErrors, ASecondYamlDocumentIsRefused) {
   EXPECT_EQ(error_of("name: t\nduration: 1\n---\nnmae: x\n"),
-            "bad.yaml:4:1: error: a second YAML document; a scenario file holds one");
+            "bad.yaml:4:1: error: a second YAML document; the file must hold one");
 }
 
 TEST(LoadScenarioErrors, SyntaxErrorAtItsPosition) {

@@ -178,6 +178,28 @@ TEST(ExpandSweepErrors, AnUnknownKeyPathIsReportedAtTheSweepLine) {
                 "'duration'?) (set by sweep key 'durration')"}));
 }
 
+// Issue 13: 64 keys of 2 values overflowed the variant count to 0, so nothing ran and the
+// unknown keys were never reported. The count is checked as it is multiplied.
+TEST(ExpandSweepErrors, TooManyVariantsNamesTheCapAndStillChecksEveryKey) {
+  std::string yaml = "name: s\nduration: 1\nsweep:\n";
+  for (int i = 0; i < 64; ++i) yaml += "  k" + std::to_string(i) + ": [0, 1]\n";
+  const std::vector<std::string> errors = expansion_errors(yaml);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors.front(),
+            "bad.yaml:4:3: error: sweep: more than 100000 variants (" + [] {
+              std::string sizes = "2";
+              for (int i = 1; i < 64; ++i) sizes += " x 2";
+              return sizes;
+            }() + "); split the sweep into several files");
+  for (int i = 0; i < 64; ++i) {
+    const std::string key = "k" + std::to_string(i);
+    const std::string expected = "bad.yaml:" + std::to_string(4 + i) + ":3: error: " + key + ": unknown key '" + key + "'";
+    EXPECT_TRUE(std::any_of(errors.begin(), errors.end(),
+                            [&](const std::string& e) { return e.rfind(expected, 0) == 0; }))
+        << expected;
+  }
+}
+
 TEST(ExpandSweepErrors, ASectionTheSweepCreatesMustBeComplete) {
   EXPECT_EQ(expansion_errors("name: s\nduration: 6\nsweep: {wall.stiffness_N_per_mm: [10]}\n"),
             (std::vector<std::string>{

@@ -138,5 +138,12 @@ TEST(LoadYamlFile, MissingFileAndSyntaxError) {
   std::remove(path.c_str());
 }
 
+TEST(ParseOneYamlDocument, RefusesASecondDocumentWhereItStarts) {
+  EXPECT_EQ(parse_one_yaml_document("a: 1\n", "p.yaml")["a"].as<int>(), 1);
+  EXPECT_TRUE(parse_one_yaml_document("", "p.yaml").IsNull());
+  const InputError second = expect_input_error([] { parse_one_yaml_document("a: 1\n---\nb: 2\n", "p.yaml"); });
+  EXPECT_EQ(second.format(), "p.yaml:3:1: error: a second YAML document; the file must hold one");
+}
+
 }  // namespace
 }  // namespace ltsim::tools
