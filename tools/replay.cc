@@ -203,8 +203,7 @@ std::vector<ReplayRow> parse_replay_csv(std::string_view text, const std::string
     const ReplayRow row = parse_row(fields, header_size, index_of, line.size(), line_number, file);
     if (!rows.empty()) {
       const double previous = rows.back().t_s;
-      const double tolerance = kReplayTimeTolerance * std::max(1.0, std::abs(row.t_s));
-      if (!(std::abs((row.t_s - previous) - Ts) <= tolerance)) {
+      if (!(std::abs((row.t_s - previous) - Ts) <= kReplayTimeTolerance_s)) {
         fail(file, line_number, fields[index_of[0]].column, "t",
              "expected the previous t + Ts = " + format_g(previous + Ts, 12) +
                  " s (Ts = " + format_g(Ts, 12) + " s), got " + format_g(row.t_s, 17));

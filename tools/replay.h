@@ -28,9 +28,10 @@ struct ReplayRow {
   Eigen::Vector3d F2_N = Eigen::Vector3d::Zero();
 };
 
-// Consecutive t must differ by Ts within this relative tolerance: |dt - Ts| <= 1e-9*max(1, |t|),
-// i.e. t may carry ~9 significant digits of rounding but no skipped or repeated sample.
-constexpr double kReplayTimeTolerance = 1e-9;
+// Consecutive t must differ by Ts within this absolute tolerance, |dt - Ts| <= 1 us: 1 % of the
+// smallest Ts (0.1 ms), yet 4 times the rounding of epoch time stamps (a double's step at
+// t = 1.7e9 s is 2.4e-7 s), so no skipped, repeated or reversed sample passes at any t.
+constexpr double kReplayTimeTolerance_s = 1e-6;
 
 // The columns IN.csv must have.
 const std::vector<std::string>& replay_input_columns();

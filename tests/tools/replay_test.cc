@@ -137,16 +137,22 @@ TEST(ParseReplayCsv, ReadsRowsInAnyColumnOrder) {
   EXPECT_EQ(rows[1].F2_N, Eigen::Vector3d(4, 0.5, -6));
 }
 
-TEST(ParseReplayCsv, TimeToleranceIsRelative) {
-  // t = 1000 s + Ts with 1e-7 s of rounding: within 1e-9*1000 = 1e-6.
-  const std::string ok = std::string(kHeader) + "1000,1,0,0,0,0,0,0\n1000.0040001,1,0,0,0,0,0,0\n";
-  EXPECT_EQ(parse_replay_csv(ok, "in.csv", kTs).size(), 2u);
-  // At t = 1 s the same 1e-7 is more than 1e-9.
-  const InputError error =
-      parse_error(std::string(kHeader) + "1,1,0,0,0,0,0,0\n1.0040001,1,0,0,0,0,0,0\n");
-  EXPECT_EQ(error.line, 3);
-  EXPECT_EQ(error.column, 1);
-  EXPECT_EQ(error.key_path, "t");
+TEST(ParseReplayCsv, TimeToleranceIsAbsolute) {
+  const auto rows = [](const std::string& t0, const std::string& t1) {
+    return std::string(kHeader) + t0 + ",1,0,0,0,0,0,0\n" + t1 + ",1,0,0,0,0,0,0\n";
+  };
+  // Rounding below 1 us passes at any t, also at epoch time stamps.
+  EXPECT_EQ(parse_replay_csv(rows("1", "1.0040009"), "in.csv", kTs).size(), 2u);
+  EXPECT_EQ(parse_replay_csv(rows("1700000000", "1700000000.004"), "in.csv", kTs).size(), 2u);
+  // 1.1 us off is refused at t = 1 s as at t = 0.
+  EXPECT_EQ(parse_error(rows("1", "1.0040011")).line, 3);
+  // Issue 13: with epoch time stamps, jumps of +1 s, -0.5 s and 0 s passed a relative check.
+  for (const char* next : {"1700000001", "1699999999.5", "1700000000"}) {
+    const InputError error = parse_error(rows("1700000000", next));
+    EXPECT_EQ(error.line, 3) << next;
+    EXPECT_EQ(error.column, 1) << next;
+    EXPECT_EQ(error.key_path, "t") << next;
+  }
 }
 
 TEST(ParseReplayCsv, ErrorsNameLineAndColumn) {
@@ -324,6 +330,9 @@ TEST(ReplayCommand, BadParamsExitTwo) {
        params + ":2:1: error: F2lin: unknown key 'F2lin' (did you mean 'F2lim'?)"},
       {"wrong type", "Fmax: lots\n", params + ":1:7: error: Fmax: expected a number, got 'lots'"},
       {"invalid value", "Tfilter: -1\n", params + ":1:10: error: Tfilter: must be"},
+      {"second document", "Fmax: 25\n---\nFmax: 30\n",
+       params + ":3:1: error: a second YAML document; the file must hold one"},
+      {"mass that overflows the update", "mass: 1e-300\n", params + ":1:7: error: mass: must be >= 1e-06"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -334,13 +343,15 @@ TEST(ReplayCommand, BadParamsExitTwo) {
   }
 }
 
-TEST(ReplayCommand, NonFiniteOutputExitsOneWritingNothing) {
+// Parameters whose update would overflow (d/m = 1e300/1e-10) are refused before any row runs;
+// RunReplay.NonFiniteOutputNamesTheRow covers the run-time check behind them.
+TEST(ReplayCommand, ParametersThatOverflowTheOutputAreRefusedWritingNothing) {
   TemporaryFolder folder("replay_non_finite");
   const CommandResult result =
       run_replay_command(folder, "fmod", csv_of(realistic_rows()), "damping: 1e300\nmass: 1e-10\n");
-  EXPECT_EQ(result.process.exit_code, kExitFailed);
-  const std::string in = (folder.path() / "in.csv").string();
-  EXPECT_NE(result.process.output.find(in + ":2: error: "), std::string::npos)
+  EXPECT_EQ(result.process.exit_code, kExitBadInput);
+  const std::string params = (folder.path() / "p.yaml").string();
+  EXPECT_NE(result.process.output.find(params + ":2:7: error: mass: must be >= 1e-06"), std::string::npos)
       << result.process.output;
   EXPECT_FALSE(result.output_exists);
 }
