@@ -9,6 +9,7 @@
 
 #include "tools/batch.h"
 #include "tools/commands.h"
+#include "tools/preflight.h"
 #include "tools/regress.h"
 #include "tools/results.h"
 
@@ -91,6 +92,9 @@ int run_regress(const RegressOptions& o) {
   for (const SuiteRun& run : runs) scenarios.push_back(run.scenario);
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
+  bool refused = false;
+  preflight_passed(scenarios, *scenes, std::cerr, &refused);
+  if (refused) return kExitBadInput;
   BatchOptions options;
   options.jobs = jobs_or_default(o.jobs);
   options.write_files = false;

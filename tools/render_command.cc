@@ -8,6 +8,7 @@
 
 #include "tools/batch.h"
 #include "tools/commands.h"
+#include "tools/preflight.h"
 #include "tools/results.h"
 #include "tools/review_video.h"
 #include "tools/sweep.h"
@@ -76,6 +77,9 @@ int render(const RenderCommandOptions& o) {
   std::unique_ptr<ReviewVideo> video;
   try {
     scenes = load_scenes({*scenario});
+    bool refused = false;
+    preflight_passed({*scenario}, scenes, std::cerr, &refused);
+    if (refused) return kExitBadInput;
     video = std::make_unique<ReviewVideo>(*scenario, scenes.begin()->second.get(), *settings);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';

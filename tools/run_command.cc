@@ -13,6 +13,7 @@
 #include "tools/batch.h"
 #include "tools/batch_review.h"
 #include "tools/commands.h"
+#include "tools/preflight.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -91,9 +92,10 @@ int run_scenarios(const BatchCommandOptions& o) {
     return kExitBadInput;
   }
   bool had_bad_input = false;
-  const std::vector<Scenario> scenarios = collect_scenarios(o.paths, shard, &had_bad_input);
+  std::vector<Scenario> scenarios = collect_scenarios(o.paths, shard, &had_bad_input);
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
+  scenarios = preflight_passed(scenarios, *scenes, std::cerr, &had_bad_input);
   BatchOptions options;
   options.jobs = jobs_or_default(o.jobs);
   options.output_dir = o.output_dir;
