@@ -97,6 +97,7 @@ WorldState RigidCell::state() const {
   s.tcp_velocity_world_mm_s = tcp_velocity_world_mm_s_;
   s.R_world_tcp = start_.R_world_tcp;
   s.q_rad = start_.q_rad;
+  s.q_reference_rad = start_.q_rad;
   s.qd_rad_s.fill(0.0);
   s.contact_force_N = wall_force_N_;
   s.penetration_mm = penetration_mm_;

@@ -26,6 +26,9 @@ struct WorldState {
   // Link angles and speeds: motor angle plus the axis's elastic deflection.
   std::array<double, kArmJointCount> q_rad{};
   std::array<double, kArmJointCount> qd_rad_s{};
+  // The axis controllers' position reference (motor side): where the command takes each joint.
+  // The rigid cell has none apart from its fixed pose, q_rad.
+  std::array<double, kArmJointCount> q_reference_rad{};
   double contact_force_N = 0.0;  // normal force between tool tip and wall
   double penetration_mm = 0.0;   // how far the TCP is past the wall surface
   double wall_dent_mm = 0.0;     // permanent (Styrofoam)

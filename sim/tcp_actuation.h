@@ -56,6 +56,7 @@ class TcpVelocityActuation {
 
   const Eigen::Vector3d& position_reference_world_m() const { return p_ref_world_m_; }
   const Eigen::Matrix3d& R_ref_world_tcp() const { return R_ref_world_tcp_; }
+  const JointVector& joint_reference_rad() const { return q_ref_rad_; }
   // Whether the speed limits scaled the last servo step's joint velocity reference.
   bool speed_limited() const { return speed_limited_; }
 

@@ -228,6 +228,7 @@ WorldState World::state() const {
       s.q_rad[j] += data_->qpos[index_.flex_qpos_addresses[j]];
       s.qd_rad_s[j] += data_->qvel[index_.flex_dof_addresses[j]];
     }
+    s.q_reference_rad[j] = actuation_.joint_reference_rad()[j];
   }
   for (int c = 0; c < data_->ncon; ++c) {
     mjtNum force[6];

@@ -15,6 +15,7 @@
 #include "sim/arm_pose.h"
 #include "sim/rigid_cell.h"
 #include "sim/units.h"
+#include "tools/safety_monitor.h"
 #include "tools/summary.h"
 
 namespace ltsim::tools {
@@ -88,6 +89,24 @@ controller::SafetyZoneParams zone_parameters(const SafetyZone& zone) {
   params.ctrldir_y = zone.ctrldir[1] ? 1.0 : 0.0;
   params.ctrldir_z = zone.ctrldir[2] ? 1.0 : 0.0;
   return params;
+}
+
+SafetyMonitorSettings monitor_settings(const Scenario& scenario, const mjModel* model) {
+  SafetyMonitorSettings settings;
+  settings.Ts_s = scenario.timing.Ts_s;
+  settings.delay_samples = scenario.timing.delay_samples;
+  // The rigid arm never moves its joints: its joint columns hold the start pose.
+  if (scenario.robot.model == RobotModel::kRigid) return settings;
+  settings.rebound_mm_s_per_N =
+      elastic_rebound_mm_s_per_N(scenario.robot.arm_stiffness_N_per_mm.value_or(kSceneArmStiffness_N_per_mm));
+  const sim::RobotModelIndex index = sim::index_robot_model(model, scenario.robot.scene_path);
+  for (int j = 0; j < sim::kArmJointCount; ++j) {
+    const int joint = index.joint_ids[j];
+    settings.joint_limited[j] = model->jnt_limited[joint] != 0;
+    settings.joint_low_rad[j] = model->jnt_range[2 * joint];
+    settings.joint_high_rad[j] = model->jnt_range[2 * joint + 1];
+  }
+  return settings;
 }
 
 void append(std::vector<double>* row, const Eigen::Vector3d& v) { row->insert(row->end(), v.data(), v.data() + 3); }
@@ -164,6 +183,11 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
   const controller::Backtrack backtrack(backtrack_params);
   const Eigen::Matrix3d R_base_zone = scenario.safety_zone.R_base_zone();
 
+  SafetyMonitor monitor(monitor_settings(scenario, model));
+  const auto fail = [&result](std::string reason) {
+    result.failed = true;
+    result.failure_reason = std::move(reason);
+  };
   SummaryAccumulator summary(scenario.operator_F1);
   const long samples = std::lround(scenario.duration_s / scenario.timing.Ts_s);
   bool was_on = false;
@@ -179,10 +203,16 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
     const Eigen::Vector3d p_base_tcp_mm = cell.tcp_position_world_mm();
     if (f_switch && !was_on) cell.capture_sensor_offsets();
     anchor.update(f_switch, p_base_tcp_mm);
-    cell.set_handle_force_tcp_N(scenario.operator_F1.at(t_s));
-    cell.set_tool_force_tcp_N(scenario.disturbance_F2.at(t_s));
+    const Eigen::Vector3d F1_applied_N = scenario.operator_F1.at(t_s);
+    const Eigen::Vector3d F2_applied_N = scenario.disturbance_F2.at(t_s);
+    cell.set_handle_force_tcp_N(F1_applied_N);
+    cell.set_tool_force_tcp_N(F2_applied_N);
 
     const sim::SensorReadings readings = cell.read_sensors();
+    if (std::string problem = monitor.check_inputs(t_s, F1_applied_N, F2_applied_N, readings); !problem.empty()) {
+      fail(std::move(problem));
+      break;
+    }
     const Eigen::Matrix3d R_base_tcp = cell.R_world_tcp();
     const Eigen::Vector3d p_zone_tcp_base_mm = p_base_tcp_mm - anchor.zone_centre_base_mm();
 
@@ -203,13 +233,14 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
     controller::SafetyZoneOutput zone_output;
     const controller::StepResult zone_result = zone.step(zone_input, &zone_output);
     if (controller_result != controller::StepResult::kOk || zone_result != controller::StepResult::kOk) {
-      result.failed = true;
-      result.failure_reason = "controller produced a non-finite value at t = " + std::to_string(t_s) + " s";
+      fail("controller produced a non-finite value at t = " + std::to_string(t_s) + " s");
       break;
     }
 
+    Eigen::Vector3d v_command_mm_s = Eigen::Vector3d::Zero();
     if (f_switch) {
       backtrack_reference_mm.reset();
+      v_command_mm_s = zone_output.dv_tcp_mm_s;
       cell.command_tcp_velocity_mm_s(zone_output.dv_tcp_mm_s);
     } else if (ever_on) {
       // f_switch went off: the position reference takes the TCP back to where it was switched on,
@@ -217,10 +248,15 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
       if (!backtrack_reference_mm) backtrack_reference_mm = cell.tcp_position_reference_after_delay_world_mm();
       controller::BacktrackOutput back_output;
       backtrack.step({anchor.start_base_mm(), *backtrack_reference_mm}, &back_output);
+      v_command_mm_s = (back_output.reference_base_mm - *backtrack_reference_mm) / scenario.timing.Ts_s;
       backtrack_reference_mm = back_output.reference_base_mm;
       cell.command_tcp_position_world_mm(back_output.reference_base_mm);
     } else {
       cell.command_tcp_velocity_mm_s(Eigen::Vector3d::Zero());
+    }
+    if (std::string problem = monitor.check_command(t_s, v_command_mm_s); !problem.empty()) {
+      fail(std::move(problem));
+      break;
     }
     was_on = f_switch;
     ever_on = ever_on || f_switch;
@@ -256,10 +292,13 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
       if (options.on_sample) options.on_sample(*physics_world, row);
     }
 
+    if (std::string problem = monitor.check_state(t_s, state, zone_excess_mm); !problem.empty()) {
+      fail(std::move(problem));
+      break;
+    }
     if (k == samples) break;
     if (cell.step_to_next_sample() != sim::WorldStepResult::kOk) {
-      result.failed = true;
-      result.failure_reason = cell.failure_reason();
+      fail(cell.failure_reason());
       break;
     }
   }
