@@ -84,9 +84,9 @@ constexpr long long kMaxDelaySamples = 250;
 constexpr double kMaxDuration_s = 3600.0;
 // Seeds up to 2^53: every integer up to there is exact in the double the loader reads.
 constexpr long long kMaxSeed = 9007199254740992LL;
-// A sweep's variant count, checked as it is multiplied: each variant is a loaded scenario held in
-// memory before any runs (about 10 KB each; see scenarios/README.md), and 100,000 runs of the
-// shortest shipped scenario are already hours of a 2-core machine.
+// A sweep's variant count, checked as it is multiplied: every variant is loaded and held before
+// anything runs. 10,000 variants took 32 s and 80 MB (scenarios/README.md, "Bounds"), so the cap
+// is about 5 minutes and 800 MB of expansion; 10^7 would be hours and tens of GB.
 constexpr std::size_t kMaxSweepVariants = 100000;
 
 struct Timing {
