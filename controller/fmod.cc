@@ -77,8 +77,10 @@ std::string FmodParams::validate() const {
       require_non_negative("stiffness", stiffness),
       require_non_negative("max_dv_change", max_dv_change),
       require_within("dvmax", dvmax, 0.0, kMaxDvmax_mm_s, "the IRB 140's maximum TCP speed"),
-      require_within("Fmax", Fmax, 0.01, kMaxForce_N,
-                     "F2's weight |F2|/Fmax needs Fmax above a sensor's resolution, 0.01 N"),
+      // No upper bound: a large Fmax only shrinks F2's weight |F2|/Fmax (1e6 all but removes it).
+      Fmax >= 0.01 ? std::string()
+                   : parameter_error("Fmax", "must be >= 0.01: F2's weight |F2|/Fmax needs Fmax above a sensor's resolution",
+                                     Fmax),
       require_within("F2lim", F2lim, 0.0, kMaxForce_N, force),
       require_within("F2lim2", F2lim2, 0.0, kMaxForce_N, force),
       require_within("difflim", difflim, 0.0, kMaxForce_N, force),

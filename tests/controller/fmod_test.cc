@@ -153,14 +153,17 @@ TEST(FmodParams, ValidateRejectsUnusableValues) {
 // commands finite and the rules meaningful (controller/parameter_checks.h).
 TEST(FmodParams, ValidateKeepsEveryCommandFinite) {
   EXPECT_EQ(rejected_key<FmodParams>("mass", 1e-300), "mass");
-  EXPECT_EQ(rejected_key<FmodParams>("mass", 1e-6), "");
+  FmodParams no_damping;
+  no_damping.damping = 0.0;
+  no_damping.mass = 1e-6;  // the smallest mass; without damping the update is stable
+  EXPECT_EQ(no_damping.validate(), "");
   // Ts·damping/mass = 0.004 · 0.1 / 0.0002 = 2: the impedance's factor on dv reaches -1.
   EXPECT_EQ(rejected_key<FmodParams>("mass", 0.0002), "mass");
   EXPECT_EQ(rejected_key<FmodParams>("mass", 0.000201), "");
   EXPECT_EQ(rejected_key<FmodParams>("dvmax", 1e300), "dvmax");
   EXPECT_EQ(rejected_key<FmodParams>("dvmax", 2500.0), "");
   EXPECT_EQ(rejected_key<FmodParams>("Fmax", 1e-300), "Fmax");
-  EXPECT_EQ(rejected_key<FmodParams>("Fmax", 1e5), "Fmax");
+  EXPECT_EQ(rejected_key<FmodParams>("Fmax", 1e6), "");  // only shrinks F2's weight
   EXPECT_EQ(rejected_key<FmodParams>("breaklim", 1e300), "breaklim");
   EXPECT_EQ(rejected_key<FmodParams>("Tfilter", 0.5 * kThesis.Ts), "Tfilter");  // factor 1 - Ts/Tfilter < 0
   EXPECT_EQ(rejected_key<FmodParams>("Tfilter", kThesis.Ts), "");

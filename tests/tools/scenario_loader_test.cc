@@ -320,7 +320,7 @@ TEST(LoadScenarioErrors, ControllerParametersOutsideTheirPhysicalRanges) {
             std::string::npos);
   EXPECT_NE(error_of(kHead + "controller: {params: {stoprate: 1.5}}\n").find("controller.params.stoprate: must be in [0, 1]"),
             std::string::npos);
-  EXPECT_NE(error_of(kHead + "controller: {params: {Fmax: 1e-300}}\n").find("controller.params.Fmax: must be in [0.01, 10000]"),
+  EXPECT_NE(error_of(kHead + "controller: {params: {Fmax: 1e-300}}\n").find("controller.params.Fmax: must be >= 0.01"),
             std::string::npos);
   // The thesis's values pass (the defaults), and so does the stability bound's edge below 2.
   EXPECT_TRUE(load(kHead + "controller: {type: impedance, params: {mass: 0.0201, damping: 10}}\n").ok());

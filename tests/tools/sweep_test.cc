@@ -184,13 +184,16 @@ TEST(ExpandSweepErrors, TooManyVariantsNamesTheCapAndStillChecksEveryKey) {
   std::string yaml = "name: s\nduration: 1\nsweep:\n";
   for (int i = 0; i < 64; ++i) yaml += "  k" + std::to_string(i) + ": [0, 1]\n";
   const std::vector<std::string> errors = expansion_errors(yaml);
-  ASSERT_FALSE(errors.empty());
-  EXPECT_EQ(errors.front(),
-            "bad.yaml:4:3: error: sweep: more than 100000 variants (" + [] {
-              std::string sizes = "2";
-              for (int i = 1; i < 64; ++i) sizes += " x 2";
-              return sizes;
-            }() + "); split the sweep into several files");
+  std::string sizes = "2";
+  for (int i = 1; i < 64; ++i) sizes += " x 2";
+  EXPECT_EQ(std::count(errors.begin(), errors.end(),
+                       "bad.yaml:4:3: error: sweep: more than 100000 variants (" + sizes +
+                           "); split the sweep into several files"),
+            1);
+  // The variants' names are too long, too: reported once, not once per variant.
+  EXPECT_EQ(std::count_if(errors.begin(), errors.end(),
+                          [](const std::string& e) { return e.find("is longer than 255 characters") != std::string::npos; }),
+            1);
   for (int i = 0; i < 64; ++i) {
     const std::string key = "k" + std::to_string(i);
     const std::string expected = "bad.yaml:" + std::to_string(4 + i) + ":3: error: " + key + ": unknown key '" + key + "'";
