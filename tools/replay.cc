@@ -51,7 +51,7 @@ std::string format_g(double value, int digits) {
 template <class Params>
 Params load_parameters(const std::string& params_yaml, const std::string& file) {
   Params params;
-  const YAML::Node mapping = load_yaml_text(params_yaml, file);
+  const YAML::Node mapping = parse_one_yaml_document(params_yaml, file);
   read_parameters(file, mapping, "", &params);
   const std::string problem = params.validate();
   if (!problem.empty()) throw InputErrorException(validation_error_at(file, mapping, "", problem));
@@ -200,8 +200,7 @@ std::vector<ReplayRow> parse_replay_csv(std::string_view text, const std::string
     const ReplayRow row = parse_row(fields, header_size, index_of, line.size(), line_number, file);
     if (!rows.empty()) {
       const double previous = rows.back().t_s;
-      const double tolerance = kReplayTimeTolerance * std::max(1.0, std::abs(row.t_s));
-      if (!(std::abs((row.t_s - previous) - Ts) <= tolerance)) {
+      if (!(std::abs((row.t_s - previous) - Ts) <= kReplayTimeTolerance_s)) {
         fail(file, line_number, fields[index_of[0]].column, "t",
              "expected the previous t + Ts = " + format_g(previous + Ts, 12) +
                  " s (Ts = " + format_g(Ts, 12) + " s), got " + format_g(row.t_s, 17));

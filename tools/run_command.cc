@@ -15,6 +15,7 @@
 #include "tools/input_file.h"
 #include "tools/merge.h"
 #include "tools/output_folder.h"
+#include "tools/preflight.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -119,9 +120,10 @@ int run_scenarios(const BatchCommandOptions& o) {
   const std::vector<Scenario> batch = collect_scenarios(o.paths, &had_bad_input);
   // Nothing left to run: the output folder is not touched.
   if (had_bad_input && batch.empty()) return kExitBadInput;
-  const std::vector<Scenario> scenarios = shard ? select_shard(batch, *shard) : batch;
+  std::vector<Scenario> scenarios = shard ? select_shard(batch, *shard) : batch;
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
+  scenarios = preflight_passed(scenarios, *scenes, std::cerr, &had_bad_input);
   if (o.list) {
     std::cout << variants_table(scenarios);
     return had_bad_input ? kExitBadInput : kExitOk;

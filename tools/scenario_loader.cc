@@ -150,25 +150,25 @@ class Reader {
                   "must be in [" + format_number(min) + ", " + format_number(max) + "]");
   }
 
-  std::optional<long long> integer_at_least(const Field& f, long long min) {
-    return integer_within(f, min, std::numeric_limits<long long>::max());
-  }
+  // A whole number, range-checked as a double before the conversion so that nothing wraps:
+  // 4294967297 is refused, not taken as 1. Bounds must be within 2^53, where doubles are exact.
   std::optional<long long> integer_within(const Field& f, long long min, long long max) {
     if (!f.present()) return std::nullopt;
-    long long value = 0;
-    if (!f.node.IsScalar() || !YAML::convert<long long>::decode(f.node, value)) {
+    double value = 0.0;
+    if (!f.node.IsScalar() || !YAML::convert<double>::decode(f.node, value) ||
+        !std::isfinite(value) || std::floor(value) != value) {
       error(f.node, f.path, "expected an integer" + got(f.node));
       return std::nullopt;
     }
-    if (value < min) {
+    if (value < static_cast<double>(min)) {
       error(f.node, f.path, "must be >= " + std::to_string(min) + got(f.node));
       return std::nullopt;
     }
-    if (value > max) {
+    if (value > static_cast<double>(max)) {
       error(f.node, f.path, "must be <= " + std::to_string(max) + got(f.node));
       return std::nullopt;
     }
-    return value;
+    return static_cast<long long>(value);
   }
 
   std::optional<bool> boolean(const Field& f) {
@@ -673,7 +673,7 @@ void read_scenario(Reader& r, const YAML::Node& root, Scenario* s) {
   // Profile times are checked against the duration only when it is valid.
   const std::optional<double> duration_s =
       s->duration_s > 0.0 ? std::optional<double>(s->duration_s) : std::nullopt;
-  if (const auto seed = r.integer_at_least(field(root, "", "seed"), 0)) {
+  if (const auto seed = r.integer_within(field(root, "", "seed"), 0, kMaxSeed)) {
     s->seed = static_cast<std::uint64_t>(*seed);
   }
   const YAML::Node robot = root["robot"];
@@ -730,59 +730,11 @@ bool is_folder_safe_name(const std::string& name) {
   });
 }
 
-namespace {
-
-// The mark of a document's first node. Used to ask the parser for one document more, never to
-// loop: yaml-cpp 0.7's LoadAll never returns on "{...}," (jbeder/yaml-cpp#1040), as its parser
-// gives an empty document at the comma without consuming it.
-class FirstNodeMark : public YAML::EventHandler {
- public:
-  std::optional<YAML::Mark> mark;
-
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& at, YAML::anchor_t) override { note(at); }
-  void OnAlias(const YAML::Mark& at, YAML::anchor_t) override { note(at); }
-  void OnScalar(const YAML::Mark& at, const std::string&, YAML::anchor_t, const std::string&) override {
-    note(at);
-  }
-  void OnSequenceStart(const YAML::Mark& at, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    note(at);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& at, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    note(at);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void note(const YAML::Mark& at) {
-    if (!mark) mark = at;
-  }
-};
-
-}  // namespace
-
 Loaded<YAML::Node> parse_yaml_text(const std::string& yaml_text, const std::string& file) {
   try {
-    const YAML::Node root = YAML::Load(yaml_text);
-    std::istringstream stream(yaml_text);
-    YAML::Parser parser(stream);
-    FirstNodeMark first;
-    FirstNodeMark second;
-    if (parser.HandleNextDocument(first) && parser.HandleNextDocument(second)) {
-      // A second document would be ignored: refuse it where it starts.
-      const YAML::Mark mark = second.mark.value_or(YAML::Mark::null_mark());
-      return failed<YAML::Node>({InputError{file, mark.is_null() ? 0 : mark.line + 1,
-                                            mark.is_null() ? 0 : mark.column + 1, "",
-                                            "a second YAML document; a scenario file holds one"}});
-    }
-    return {root, {}};
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
-    return failed<YAML::Node>({InputError{file, line, column, "", e.msg}});
+    return {parse_one_yaml_document(yaml_text, file), {}};
+  } catch (const InputErrorException& e) {
+    return failed<YAML::Node>({e.error()});
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <sstream>
 #include <utility>
 
 namespace ltsim::tools {
@@ -76,10 +78,55 @@ std::string unknown_key_message(std::string_view key, const std::vector<std::str
   return message;
 }
 
-YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
+namespace {
+
+// The mark of a document's first node. Used to ask the parser for one document more, never to
+// loop: yaml-cpp 0.7's LoadAll never returns on "{...}," (jbeder/yaml-cpp#1040), as its parser
+// gives an empty document at the comma without consuming it.
+class FirstNodeMark : public YAML::EventHandler {
+ public:
+  std::optional<YAML::Mark> mark;
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& at, YAML::anchor_t) override { note(at); }
+  void OnAlias(const YAML::Mark& at, YAML::anchor_t) override { note(at); }
+  void OnScalar(const YAML::Mark& at, const std::string&, YAML::anchor_t, const std::string&) override {
+    note(at);
+  }
+  void OnSequenceStart(const YAML::Mark& at, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(at);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& at, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(at);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& at) {
+    if (!mark) mark = at;
+  }
+};
+
+}  // namespace
+
+YAML::Node parse_one_yaml_document(const std::string& text, const std::string& file) {
   try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+    const YAML::Node root = YAML::Load(text);
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    FirstNodeMark first;
+    FirstNodeMark second;
+    if (parser.HandleNextDocument(first) && parser.HandleNextDocument(second)) {
+      // A second document would be ignored: refuse it where it starts.
+      const SourcePosition position = from_mark(second.mark.value_or(YAML::Mark::null_mark()));
+      throw InputErrorException({file, position.line, position.column, "",
+                                 "a second YAML document; the file must hold one"});
+    }
+    return root;
+  } catch (const YAML::Exception& e) {
     const SourcePosition position = from_mark(e.mark);
     throw InputErrorException({file, position.line, position.column, "", e.msg});
   }

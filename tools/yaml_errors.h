@@ -57,8 +57,9 @@ std::string did_you_mean(std::string_view key, const std::vector<std::string>& k
 // "unknown key 'Fmx' (did you mean 'Fmax'?)", or without the parenthesis when nothing is close.
 std::string unknown_key_message(std::string_view key, const std::vector<std::string>& known);
 
-// Parses YAML text; a syntax error becomes an InputErrorException. `file` names the text.
-YAML::Node load_yaml_text(const std::string& text, const std::string& file);
+// The one YAML document of `text` (null when empty); a syntax error or a second document (which
+// would be ignored) is an InputErrorException.
+YAML::Node parse_one_yaml_document(const std::string& text, const std::string& file);
 
 // The node's value as a finite double, else InputErrorException naming file, line, column, key.
 double as_finite_double(const std::string& file, const YAML::Node& node,

@@ -121,9 +121,16 @@ TEST(ValidationErrorAt, PointsAtTheKeysValue) {
 
 TEST(LoadYamlText, SyntaxErrorAtItsPositionInTheNamedFile) {
   // The flow sequence is still open when the text ends, just after line 2's newline.
-  const InputError syntax = expect_input_error([] { load_yaml_text("a: 1\nb: [1, 2\n", "p.yaml"); });
+  const InputError syntax = expect_input_error([] { parse_one_yaml_document("a: 1\nb: [1, 2\n", "p.yaml"); });
   EXPECT_EQ(syntax.format(), "p.yaml:3:1: error: end of sequence flow not found");
-  EXPECT_EQ(load_yaml_text("a: 1\n", "p.yaml")["a"].as<int>(), 1);
+  EXPECT_EQ(parse_one_yaml_document("a: 1\n", "p.yaml")["a"].as<int>(), 1);
+}
+
+TEST(ParseOneYamlDocument, RefusesASecondDocumentWhereItStarts) {
+  EXPECT_EQ(parse_one_yaml_document("a: 1\n", "p.yaml")["a"].as<int>(), 1);
+  EXPECT_TRUE(parse_one_yaml_document("", "p.yaml").IsNull());
+  const InputError second = expect_input_error([] { parse_one_yaml_document("a: 1\n---\nb: 2\n", "p.yaml"); });
+  EXPECT_EQ(second.format(), "p.yaml:3:1: error: a second YAML document; the file must hold one");
 }
 
 }  // namespace
