@@ -29,3 +29,9 @@ endforeach()
 add_test(NAME regress
          COMMAND ltsim regress ${PROJECT_SOURCE_DIR}/tests/baselines -j 2 --junit ${PROJECT_BINARY_DIR}/regress_junit.xml)
 set_tests_properties(regress PROPERTIES PROCESSORS 2)
+
+# A one-node Slurm started from Debian's packages runs a sweep as a job array of
+# tools/slurm/sweep.sbatch (README: "Scale-out"). Two array tasks run at once, so two cores.
+add_test(NAME cluster.slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:ltsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm PROPERTIES PROCESSORS 2 TIMEOUT 300)

@@ -8,6 +8,8 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
   libosmesa6-dev zlib1g-dev ffmpeg
   libgtest-dev googletest libbenchmark-dev
+  # the one-node Slurm that tests/cluster/slurm_test.sh starts (cluster.slurm)
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do
