@@ -113,13 +113,15 @@ CONF
 export SLURM_CONF=$tmp/slurm.conf
 
 # Bounded waits for start-up only: a loaded machine may take seconds, a broken setup never gets there.
-for ((i = 0; i < 300; i++)); do [ -S "$tmp/munge.socket" ] && break; sleep 0.1; done
+deadline=$((SECONDS + 30))
+while [ ! -S "$tmp/munge.socket" ] && [ "$SECONDS" -lt "$deadline" ]; do sleep 0.1; done
 [ -S "$tmp/munge.socket" ] || fail "munged did not open its socket in 30 s"
 start slurmctld slurmctld -D -f "$SLURM_CONF"
 start slurmd slurmd -D -N localhost -f "$SLURM_CONF"
+deadline=$((SECONDS + 30))
 state=
-for ((i = 0; i < 300; i++)); do
-  state=$(sinfo -h -n localhost -o %t 2>/dev/null)
+while [ "$SECONDS" -lt "$deadline" ]; do
+  state=$(timeout 10 sinfo -h -n localhost -o %t 2>/dev/null)
   [ "$state" = idle ] && break
   sleep 0.1
 done
@@ -130,17 +132,18 @@ for i in 0 1 2; do
     fail "PID ${daemons[i]} is not ${expected[i]}: the test would not stop it"
 done
 
+# Each sbatch --wait is bounded too: CTest's own timeout would kill this script before its trap ran.
 # The sweep as users submit it (tools/slurm/sweep.sbatch), variables in the environment.
 cp "$source_dir/tests/cluster/slurm_sweep.yaml" "$tmp/sweep.yaml"
 export LTSIM=$ltsim SWEEP=$tmp/sweep.yaml OUT=$tmp/out SHARDS=4 LTSIM_SLURM_TEST=$tmp
 cd "$tmp" || fail "cd $tmp"
-jobid=$(sbatch --wait --parsable --array=1-4 --cpus-per-task=1 --output="$tmp/jobs/%x-%A_%a.out" \
+jobid=$(timeout 120 sbatch --wait --parsable --array=1-4 --cpus-per-task=1 --output="$tmp/jobs/%x-%A_%a.out" \
   "$source_dir/tools/slurm/sweep.sbatch")
 rc=$?
 jobid=${jobid%%;*}
 [ "$rc" -eq 0 ] || fail "the array job exited $rc, expected 0 (one run misses its expect bound: exit 1 is a success)"
 for k in 1 2 3 4; do [ -f "$OUT/shard-$k/results.csv" ] || fail "no $OUT/shard-$k/results.csv"; done
-sbatch --wait --dependency="afterok:$jobid" --output="$tmp/jobs/%x-%j.out" "$source_dir/tools/slurm/merge.sbatch" \
+timeout 120 sbatch --wait --dependency="afterok:$jobid" --output="$tmp/jobs/%x-%j.out" "$source_dir/tools/slurm/merge.sbatch" \
   >/dev/null
 rc=$?
 [ "$rc" -eq 1 ] || fail "the merge job exited $rc, expected 1 (one run is expect_failed)"
@@ -178,7 +181,7 @@ grep -q 'shard 3 of 4' "$tmp/missing.err" || fail "merge did not name the missin
 # A failed array task (a sweep file that does not exist): the afterok merge is cancelled, not run.
 rm -f "$OUT/results.csv"
 export SWEEP=$tmp/no_such.yaml SHARDS=2 LTSIM_SLURM_TEST=$tmp
-jobid=$(sbatch --wait --parsable --array=1-2 --cpus-per-task=1 --output="$tmp/jobs/%x-%A_%a.out" \
+jobid=$(timeout 120 sbatch --wait --parsable --array=1-2 --cpus-per-task=1 --output="$tmp/jobs/%x-%A_%a.out" \
   "$source_dir/tools/slurm/sweep.sbatch")
 rc=$?
 jobid=${jobid%%;*}
@@ -186,9 +189,10 @@ jobid=${jobid%%;*}
 merge_id=$(sbatch --parsable --dependency="afterok:$jobid" --output="$tmp/jobs/%x-%j.out" \
   "$source_dir/tools/slurm/merge.sbatch")
 # sbatch --wait returns 0 for a job cancelled before it ran, so ask for its state instead.
+deadline=$((SECONDS + 30))
 state=
-for ((i = 0; i < 300; i++)); do
-  state=$(scontrol show job -o "$merge_id" 2>/dev/null | grep -o 'JobState=[A-Z_]*')
+while [ "$SECONDS" -lt "$deadline" ]; do
+  state=$(timeout 10 scontrol show job -o "$merge_id" 2>/dev/null | grep -o 'JobState=[A-Z_]*')
   [ -n "$state" ] && [ "$state" != JobState=PENDING ] && break
   sleep 0.1
 done
