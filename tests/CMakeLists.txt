@@ -33,3 +33,9 @@ set_tests_properties(regress PROPERTIES PROCESSORS 2)
 # cmake --install gives a self-contained ltsim: run from the installed tree alone (README: "Install").
 add_test(NAME install
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# A one-node Slurm started from Debian's packages runs a sweep as a job array of
+# tools/slurm/sweep.sbatch (README: "Scale-out"). Two array tasks run at once, so two cores.
+add_test(NAME cluster.slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:ltsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm PROPERTIES PROCESSORS 2 TIMEOUT 300)

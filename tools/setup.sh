@@ -10,6 +10,8 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   # the fuzz targets: clang 14 and its libFuzzer, ASan and UBSan runtimes (libclang_rt.*)
   clang libclang-rt-14-dev
+  # the one-node Slurm that tests/cluster/slurm_test.sh starts (cluster.slurm)
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do
