@@ -54,7 +54,9 @@ ResolvedConfiguration resolved_configuration(const Scenario& s) {
   add("timing.delay_samples", std::to_string(s.timing.delay_samples));
   add("robot.model", json_string(robot_model_name(s.robot.model)));
   // The same scene whatever the working folder the command ran from.
-  add("robot.scene", json_string(std::filesystem::absolute(s.robot.scene_path).lexically_normal().string()));
+  std::error_code no_absolute_path;  // an empty path (a scenario made in code) stays empty
+  const std::filesystem::path scene = std::filesystem::absolute(s.robot.scene_path, no_absolute_path);
+  add("robot.scene", json_string(scene.lexically_normal().string()));
   add("robot.q0_deg", array(s.robot.q0_deg, [](double q) { return exact(q); }));
   add("robot.arm_stiffness_N_per_mm", exact(s.robot.arm_stiffness_N_per_mm));
   if (s.wall) {

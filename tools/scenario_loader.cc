@@ -9,8 +9,6 @@
 #include <tuple>
 #include <utility>
 
-#include <yaml-cpp/eventhandler.h>
-
 #include "controller/parameters.h"
 #include "sim/robot_model.h"
 #include "tools/input_file.h"

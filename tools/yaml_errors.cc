@@ -1,12 +1,12 @@
 #include "tools/yaml_errors.h"
 
-#include "tools/input_file.h"
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
 #include <utility>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace ltsim::tools {
 

@@ -83,12 +83,18 @@ inline std::vector<ControllerInput> random_controller_inputs(std::mt19937_64* ra
   return inputs;
 }
 
-// The thesis's value of each named parameter scaled by a random factor in [0.5, 2].
+// Each named parameter of `params` scaled by a random factor in [0.5, 2], drawn again until
+// validate() accepts the set (fractions such as beta_restrict must stay within [0, 1]).
 template <class Params>
-Params randomly_scaled(std::mt19937_64* random, Params params) {
-  for (const auto& field : Params::fields()) {
-    params.*(field.member) *= std::uniform_real_distribution<double>(0.5, 2.0)(*random);
+Params randomly_scaled(std::mt19937_64* random, const Params& params) {
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    Params scaled = params;
+    for (const auto& field : Params::fields()) {
+      scaled.*(field.member) *= std::uniform_real_distribution<double>(0.5, 2.0)(*random);
+    }
+    if (scaled.validate().empty()) return scaled;
   }
+  ADD_FAILURE() << "no valid scaling of the parameters in 1000 draws";
   return params;
 }
 

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -220,7 +222,7 @@ TEST(MakeReplayController, MissingParamsFile) {
     make_replay_controller("fmod", "/nonexistent/ltsim/p.yaml");
     ADD_FAILURE() << "no error";
   } catch (const InputErrorException& e) {
-    EXPECT_EQ(e.error().format(), "/nonexistent/ltsim/p.yaml: error: cannot open file");
+    EXPECT_EQ(e.error().format(), "/nonexistent/ltsim/p.yaml: error: cannot open file: " + std::string(std::strerror(ENOENT)));
   }
 }
 

@@ -194,7 +194,10 @@ TEST(ExpandSweepErrors, TooManyVariantsNamesTheCapAndStillChecksEveryKey) {
             1);
   // The variants' names are too long, too: reported once, not once per variant.
   EXPECT_EQ(std::count_if(errors.begin(), errors.end(),
-                          [](const std::string& e) { return e.find("is longer than 255 characters") != std::string::npos; }),
+                          [](const std::string& e) {
+                            return e.find("is longer than " + std::to_string(kMaxNameLength) + " characters") !=
+                                   std::string::npos;
+                          }),
             1);
   for (int i = 0; i < 64; ++i) {
     const std::string key = "k" + std::to_string(i);
