@@ -11,6 +11,7 @@
 
 #include "sim/offscreen_context.h"
 #include "sim/robot_model.h"
+#include "sim/xml_text.h"
 
 namespace ltsim::sim {
 
@@ -69,16 +70,32 @@ void copy_single_spaced(const std::string& text, char* out, std::size_t capacity
   out[length] = '\0';
 }
 
-// Series names in their colours left of the centred title (title_width, as mjr_figure places
+struct LegendEntry {
+  std::string name;
+  Rgb rgb;
+};
+
+// The series' and the levels' names, in their colours.
+std::vector<LegendEntry> legend_entries(const PlotPanel& panel) {
+  std::vector<LegendEntry> entries;
+  for (const PlotSeries& series : panel.series) {
+    if (!series.name.empty()) entries.push_back({series.name, series.rgb});
+  }
+  for (const PlotLevel& level : panel.levels) {
+    if (!level.name.empty()) entries.push_back({level.name, kLevelRgb});
+  }
+  return entries;
+}
+
+// Legend names in their colours left of the centred title (title_width, as mjr_figure places
 // it), or inside the pane's top left corner when the title leaves no room. mjr_figure's own
 // legend would sit in the pane's top right corner, over the newest samples of a strip plot.
 void draw_legend(const PlotPanel& panel, int title_width, mjrRect viewport,
                  const mjrContext* context) {
   const std::string gap = "  ";
+  const std::vector<LegendEntry> entries = legend_entries(panel);
   int legend_width = 0;
-  for (const PlotSeries& series : panel.series) {
-    if (!series.name.empty()) legend_width += text_width(context, series.name + gap);
-  }
+  for (const LegendEntry& entry : entries) legend_width += text_width(context, entry.name + gap);
   if (legend_width == 0) return;
   legend_width -= text_width(context, gap);
   const int padding = figure_padding(context);
@@ -92,11 +109,10 @@ void draw_legend(const PlotPanel& panel, int title_width, mjrRect viewport,
     left += static_cast<float>(text_width(context, kTickLabelMinWidth) + 2 * padding);
   }
   glViewport(viewport.left, viewport.bottom, viewport.width, viewport.height);
-  for (const PlotSeries& series : panel.series) {
-    if (series.name.empty()) continue;
-    mjr_text(mjFONT_NORMAL, series.name.c_str(), context, left / viewport.width,
-             baseline / viewport.height, series.rgb[0], series.rgb[1], series.rgb[2]);
-    left += static_cast<float>(text_width(context, series.name + gap));
+  for (const LegendEntry& entry : entries) {
+    mjr_text(mjFONT_NORMAL, entry.name.c_str(), context, left / viewport.width,
+             baseline / viewport.height, entry.rgb[0], entry.rgb[1], entry.rgb[2]);
+    left += static_cast<float>(text_width(context, entry.name + gap));
   }
 }
 
@@ -196,11 +212,12 @@ void PanelPainter::draw(const PlotPanel& panel, const AxisTicks& time, bool with
 
   double value_low = std::numeric_limits<double>::infinity();
   double value_high = -value_low;
-  const int lines = std::min<int>(static_cast<int>(panel.series.size()), mjMAXLINE);
+  int lines = std::min<int>(static_cast<int>(panel.series.size()), mjMAXLINE);
+  std::vector<std::vector<std::array<float, 2>>> visible;
   for (int line = 0; line < lines; ++line) {
     const PlotSeries& series = panel.series[line];
-    const std::vector<std::array<float, 2>> points =
-        decimate_min_max(series, time, kMaxPointsPerSeries);
+    visible.push_back(decimate_min_max(series, time, kMaxPointsPerSeries));
+    const std::vector<std::array<float, 2>>& points = visible.back();
     for (std::size_t i = 0; i < points.size(); ++i) {
       figure->linedata[line][2 * i] = points[i][0];
       figure->linedata[line][2 * i + 1] = points[i][1];
@@ -211,6 +228,18 @@ void PanelPainter::draw(const PlotPanel& panel, const AxisTicks& time, bool with
     std::copy(series.rgb.begin(), series.rgb.end(), figure->linergb[line]);
   }
   figure->flg_legend = 0;  // draw_legend instead
+  for (std::size_t i = 0; i < panel.levels.size() && lines < mjMAXLINE; ++i, ++lines) {
+    const std::array<double, 2> extremes = level_extremes(panel, panel.levels[i], visible);
+    const float position =
+        static_cast<float>(level_position(panel.levels[i], extremes[0], extremes[1]));
+    const float ends[4] = {static_cast<float>(time.low), position, static_cast<float>(time.high),
+                           position};
+    std::copy(std::begin(ends), std::end(ends), figure->linedata[lines]);
+    figure->linepnt[lines] = 2;
+    std::copy(kLevelRgb.begin(), kLevelRgb.end(), figure->linergb[lines]);
+    value_low = std::min<double>(value_low, position);
+    value_high = std::max<double>(value_high, position);
+  }
 
   // mjr_figure's own layout: title, tick labels and time label each take a text line plus
   // padding of half a line; what is left is the pane.
@@ -225,8 +254,7 @@ void PanelPainter::draw(const PlotPanel& panel, const AxisTicks& time, bool with
   figure->range[1][1] = static_cast<float>(value.high);
   figure->gridsize[0] = time.tick_count;
   figure->gridsize[1] = value.tick_count;
-  // A strip window's ticks are not round numbers: one more decimal keeps them exact enough.
-  set_tick_format(decimals_for_step(tick_step(time)) + 1, figure->xformat);
+  set_tick_format(decimals_for_step(tick_step(time)), figure->xformat);
   set_tick_format(decimals_for_step(tick_step(value)), figure->yformat);
   std::snprintf(figure->minwidth, sizeof(figure->minwidth), "%s", kTickLabelMinWidth);
 
@@ -236,6 +264,36 @@ void PanelPainter::draw(const PlotPanel& panel, const AxisTicks& time, bool with
   std::snprintf(figure->xlabel, sizeof(figure->xlabel), "%s", with_time_label ? "t (s)" : "");
   mjr_figure(viewport, figure, context);
   draw_legend(panel, text_width(context, figure->title), viewport, context);
+}
+
+std::array<double, 2> level_extremes(const PlotPanel& panel, const PlotLevel& level,
+                                     const std::vector<std::vector<std::array<float, 2>>>& points) {
+  std::array<double, 2> extremes{std::numeric_limits<double>::infinity(),
+                                 -std::numeric_limits<double>::infinity()};
+  for (std::size_t s = 0; s < points.size() && s < panel.series.size(); ++s) {
+    if (!level.series.empty() && panel.series[s].name != level.series) continue;
+    for (const auto& point : points[s]) {
+      extremes[0] = std::min<double>(extremes[0], point[1]);
+      extremes[1] = std::max<double>(extremes[1], point[1]);
+    }
+  }
+  return extremes;
+}
+
+double level_position(const PlotLevel& level, double visible_low, double visible_high) {
+  if (!level.magnitude) return level.value;
+  const bool below = std::isfinite(visible_low) && std::isfinite(visible_high) &&
+                     -visible_low > visible_high;
+  return below ? -std::abs(level.value) : std::abs(level.value);
+}
+
+AxisTicks strip_time_axis(double t_s, double window_s, double from_s, int max_intervals) {
+  const AxisTicks span = nice_axis(0.0, window_s, max_intervals);
+  const double step = tick_step(span);
+  const double width = span.high - span.low;
+  const double first_low = std::floor(from_s / step + kStepTolerance) * step;
+  const double high = std::max(first_low + width, std::ceil(t_s / step - kStepTolerance) * step);
+  return {high - width, high, span.tick_count};
 }
 
 int time_intervals_for_width(int width_px, const mjrContext* context) {
@@ -261,8 +319,9 @@ AxisTicks time_span(const std::vector<PlotPanel>& panels) {
   return {begin, end, 2};
 }
 
-std::vector<std::uint8_t> render_figure(const std::vector<PlotPanel>& panels, int columns,
-                                        int width, int height) {
+namespace {
+
+void check_figure(const std::vector<PlotPanel>& panels, int columns, int width, int height) {
   if (panels.empty()) throw std::invalid_argument("a figure needs at least one panel");
   if (columns < 1) throw std::invalid_argument("a figure needs at least one column");
   if (width < 1 || height < 1 || width > kMaxFigureSide || height > kMaxFigureSide) {
@@ -271,30 +330,195 @@ std::vector<std::uint8_t> render_figure(const std::vector<PlotPanel>& panels, in
                                 std::to_string(kMaxFigureSide) + "x" +
                                 std::to_string(kMaxFigureSide));
   }
+}
+
+AxisTicks figure_time_span(const std::vector<PlotPanel>& panels, const FigureLayout& layout) {
+  if (!layout.time_window_s) return time_span(panels);
+  return {(*layout.time_window_s)[0], (*layout.time_window_s)[1], 2};
+}
+
+}  // namespace
+
+int figure_title_height(int height, const FigureLayout& layout) {
+  return layout.title.empty() ? 0 : std::clamp(height / 20, 1, 80);
+}
+
+std::vector<std::uint8_t> render_figure(const std::vector<PlotPanel>& panels, int columns,
+                                        int width, int height, const FigureLayout& layout) {
+  check_figure(panels, columns, width, height);
   // Any model gives an mjrContext; this one only sizes the offscreen buffer.
   const ModelPtr model =
       load_model_xml("<mujoco><visual><global offwidth=\"" + std::to_string(width) +
                          "\" offheight=\"" + std::to_string(height) + "\"/></visual></mujoco>",
                      "figure");
   const int count = static_cast<int>(panels.size());
-  const std::vector<mjrRect> cells = grid_cells(count, columns, {0, 0, width, height});
+  const mjrRect whole{0, 0, width, height};
   // Text sized for one panel: a tall figure of many short panels keeps small labels.
   OffscreenContext context(model.get(), width, height,
-                           font_scale_for_height(std::min(height, 3 * cells.back().height)));
+                           font_scale_for_height(std::min(height, 3 * grid_cells(count, columns, whole).back().height)));
   context.make_current();
   mjr_rectangle(context.viewport(), kPaperRgba[0], kPaperRgba[1], kPaperRgba[2], 1.f);
+  const mjrContext* con = context.mjr();
+  const int title_px = figure_title_height(height, layout);
+  const std::vector<mjrRect> cells = grid_cells(count, columns, {0, 0, width, height - title_px});
+  if (title_px > 0) {
+    int title_width = 0;
+    for (const char c : layout.title) {
+      if (static_cast<unsigned char>(c) < 127) title_width += con->charWidthBig[static_cast<unsigned char>(c)];
+    }
+    glViewport(0, height - title_px, width, title_px);
+    mjr_text(mjFONT_BIG, layout.title.c_str(), con,
+             static_cast<float>(std::max(0, width / 2 - title_width / 2)) / width, 0.25f, kTextRgb[0],
+             kTextRgb[1], kTextRgb[2]);
+  }
 
-  const AxisTicks span = time_span(panels);
+  const AxisTicks span = figure_time_span(panels, layout);
   const AxisTicks time =
-      nice_axis(span.low, span.high, time_intervals_for_width(cells.back().width, context.mjr()));
+      nice_axis(span.low, span.high, time_intervals_for_width(cells.back().width, con));
   PanelPainter painter;
   for (int i = 0; i < count; ++i) {
     const bool bottom_row = i + std::min(columns, count) >= count;
-    painter.draw(panels[i], time, bottom_row, cells[i], context.mjr());
+    painter.draw(panels[i], time, bottom_row, cells[i], con);
   }
   std::vector<std::uint8_t> rgb;
   context.read_rgb(&rgb);
   return rgb;
+}
+
+namespace {
+
+std::string svg_rgb(const Rgb& rgb) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "#%02x%02x%02x", static_cast<int>(std::lround(rgb[0] * 255)),
+                static_cast<int>(std::lround(rgb[1] * 255)), static_cast<int>(std::lround(rgb[2] * 255)));
+  return text;
+}
+
+std::string svg_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f", value);
+  return text;
+}
+
+std::string tick_label(double value, double step) {
+  char text[32];
+  // A tick at -0.0 reads as 0.
+  std::snprintf(text, sizeof(text), "%.*f", decimals_for_step(step), value == 0.0 ? 0.0 : value);
+  return text;
+}
+
+// SVG layout in pixels (a 13 px sans-serif font).
+constexpr double kSvgFont_px = 13.0;
+constexpr double kSvgLabelColumn_px = 64.0;
+constexpr double kSvgTickLabelWidth_px = 56.0;
+
+}  // namespace
+
+std::string figure_svg(const std::vector<PlotPanel>& panels, int columns, int width, int height,
+                       const FigureLayout& layout) {
+  check_figure(panels, columns, width, height);
+  const double line = kSvgFont_px * 1.5;
+  const int title_px = figure_title_height(height, layout);
+  const int count = static_cast<int>(panels.size());
+  const std::vector<mjrRect> cells = grid_cells(count, columns, {0, 0, width, height - title_px});
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
+                    "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " + std::to_string(width) + " " +
+                    std::to_string(height) + "\" font-family=\"sans-serif\" font-size=\"" +
+                    svg_number(kSvgFont_px) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (title_px > 0) {
+    out += "<text x=\"" + svg_number(width / 2.0) + "\" y=\"" + svg_number(0.75 * title_px) +
+           "\" text-anchor=\"middle\" font-size=\"" + svg_number(0.6 * title_px) + "\">" +
+           xml_escaped(layout.title) + "</text>\n";
+  }
+  const AxisTicks span = figure_time_span(panels, layout);
+  const int time_intervals = std::clamp(
+      static_cast<int>((cells.back().width - kSvgLabelColumn_px) / (1.5 * kSvgTickLabelWidth_px)), 2,
+      kMaxTimeIntervals);
+  const AxisTicks time = nice_axis(span.low, span.high, time_intervals);
+  for (int i = 0; i < count; ++i) {
+    const PlotPanel& panel = panels[i];
+    const bool bottom_row = i + std::min(columns, count) >= count;
+    // GL cells have a bottom-left origin; SVG's is top left.
+    const double top = height - (cells[i].bottom + cells[i].height);
+    const double pane_left = cells[i].left + kSvgLabelColumn_px;
+    const double pane_right = cells[i].left + cells[i].width - 0.5 * line;
+    const double pane_top = top + 1.5 * line;
+    const double pane_bottom = top + cells[i].height - (bottom_row ? 2.5 : 1.5) * line;
+    if (pane_right <= pane_left || pane_bottom <= pane_top) continue;
+
+    std::vector<std::vector<std::array<float, 2>>> points;
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    for (const PlotSeries& series : panel.series) {
+      points.push_back(decimate_min_max(series, time, 4 * kMaxPointsPerSeries));
+      for (const auto& point : points.back()) {
+        low = std::min<double>(low, point[1]);
+        high = std::max<double>(high, point[1]);
+      }
+    }
+    std::vector<double> levels;
+    for (const PlotLevel& level : panel.levels) {
+      const std::array<double, 2> extremes = level_extremes(panel, level, points);
+      levels.push_back(level_position(level, extremes[0], extremes[1]));
+    }
+    for (const double level : levels) {
+      low = std::min(low, level);
+      high = std::max(high, level);
+    }
+    const int value_intervals = std::clamp(
+        static_cast<int>((pane_bottom - pane_top) / (kValueTickSpacingLines * line)), 2, kMaxValueIntervals);
+    const AxisTicks value = nice_axis(low, high, value_intervals);
+    const auto x_of = [&](double t) {
+      return pane_left + (t - time.low) / (time.high - time.low) * (pane_right - pane_left);
+    };
+    const auto y_of = [&](double v) {
+      return pane_bottom - (v - value.low) / (value.high - value.low) * (pane_bottom - pane_top);
+    };
+
+    out += "<g>\n<rect x=\"" + svg_number(pane_left) + "\" y=\"" + svg_number(pane_top) + "\" width=\"" +
+           svg_number(pane_right - pane_left) + "\" height=\"" + svg_number(pane_bottom - pane_top) +
+           "\" fill=\"" + svg_rgb({kPaneRgba[0], kPaneRgba[1], kPaneRgba[2]}) + "\" stroke=\"" +
+           svg_rgb({kGridRgb[0], kGridRgb[1], kGridRgb[2]}) + "\"/>\n";
+    const std::string grid = svg_rgb({kGridRgb[0], kGridRgb[1], kGridRgb[2]});
+    for (int k = 0; k < value.tick_count; ++k) {
+      const double v = value.low + k * tick_step(value);
+      out += "<line x1=\"" + svg_number(pane_left) + "\" x2=\"" + svg_number(pane_right) + "\" y1=\"" +
+             svg_number(y_of(v)) + "\" y2=\"" + svg_number(y_of(v)) + "\" stroke=\"" + grid + "\"/>" +
+             "<text x=\"" + svg_number(pane_left - 4) + "\" y=\"" + svg_number(y_of(v) + 4) +
+             "\" text-anchor=\"end\">" + tick_label(v, tick_step(value)) + "</text>\n";
+    }
+    for (int k = 0; k < time.tick_count; ++k) {
+      const double t = time.low + k * tick_step(time);
+      out += "<line x1=\"" + svg_number(x_of(t)) + "\" x2=\"" + svg_number(x_of(t)) + "\" y1=\"" +
+             svg_number(pane_top) + "\" y2=\"" + svg_number(pane_bottom) + "\" stroke=\"" + grid + "\"/>" +
+             "<text x=\"" + svg_number(x_of(t)) + "\" y=\"" + svg_number(pane_bottom + line) +
+             "\" text-anchor=\"middle\">" + tick_label(t, tick_step(time)) + "</text>\n";
+    }
+    if (bottom_row) {
+      out += "<text x=\"" + svg_number((pane_left + pane_right) / 2) + "\" y=\"" +
+             svg_number(pane_bottom + 2 * line) + "\" text-anchor=\"middle\">t (s)</text>\n";
+    }
+    for (std::size_t s = 0; s < points.size(); ++s) {
+      if (points[s].empty()) continue;
+      out += "<polyline fill=\"none\" stroke-width=\"1.5\" stroke=\"" + svg_rgb(panel.series[s].rgb) +
+             "\" points=\"";
+      for (const auto& point : points[s]) out += svg_number(x_of(point[0])) + "," + svg_number(y_of(point[1])) + " ";
+      out += "\"/>\n";
+    }
+    for (const double level : levels) {
+      out += "<line x1=\"" + svg_number(pane_left) + "\" x2=\"" + svg_number(pane_right) + "\" y1=\"" +
+             svg_number(y_of(level)) + "\" y2=\"" + svg_number(y_of(level)) + "\" stroke=\"" +
+             svg_rgb(kLevelRgb) + "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
+    }
+    const std::string title = panel.unit.empty() ? panel.title : panel.title + " (" + panel.unit + ")";
+    out += "<text x=\"" + svg_number((pane_left + pane_right) / 2) + "\" y=\"" + svg_number(top + line) +
+           "\" text-anchor=\"middle\">" + xml_escaped(title);
+    for (const LegendEntry& entry : legend_entries(panel)) {
+      out += "<tspan dx=\"12\" fill=\"" + svg_rgb(entry.rgb) + "\">" + xml_escaped(entry.name) + "</tspan>";
+    }
+    out += "</text>\n</g>\n";
+  }
+  return out + "</svg>\n";
 }
 
 }  // namespace ltsim::sim

@@ -176,12 +176,12 @@ void FrameRenderer::render(const mjData* data, const CameraView& camera_view,
 
   const int count = static_cast<int>(overlay.plots.size());
   const std::vector<mjrRect> cells = grid_cells(count, 1, plot_area);
-  // Evenly divided rather than rounded: the window's ends stay put while the labels scroll.
   const int intervals = count > 0
                             ? std::min(kMaxStripTimeIntervals,
                                        time_intervals_for_width(plot_area.width, context_.mjr()))
                             : 0;
-  const AxisTicks time{overlay.t_s - overlay.plot_window_s, overlay.t_s, intervals + 1};
+  const AxisTicks time =
+      strip_time_axis(overlay.t_s, overlay.plot_window_s, overlay.plot_from_s, intervals);
   for (int i = 0; i < count; ++i) {
     painter_.draw(overlay.plots[i], time, i + 1 == count, cells[i], context_.mjr());
   }

@@ -64,10 +64,12 @@ struct FrameOverlay {
   double t_s = 0.0;
   double peak_F2_N = 0.0;  // peak |F2| so far
   std::string branch;      // the controller's current branch, e.g. "restrictive"
-  // Stacked top to bottom, all over the time axis [t_s - plot_window_s, t_s]; points outside it
-  // are skipped, so whole histories can be passed.
+  // Stacked top to bottom, all over the time axis strip_time_axis(t_s, plot_window_s,
+  // plot_from_s): at least plot_window_s wide with round ticks; points outside it are skipped,
+  // so whole histories can be passed.
   std::vector<PlotPanel> plots;
   double plot_window_s = 3.0;
+  double plot_from_s = 0.0;
   std::optional<ForceArrow> contact_force;
   std::optional<TranslucentBox> safety_zone;
   std::vector<BodyColour> body_colours;

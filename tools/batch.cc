@@ -1,5 +1,6 @@
 #include "tools/batch.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -62,18 +63,15 @@ class Progress {
 
  private:
   void draw() {
-    constexpr int kWidth = 30;
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const int filled = total_ ? static_cast<int>(kWidth * done_ / total_) : kWidth;
-    std::string bar(filled, '#');
-    bar.resize(kWidth, '.');
     char eta[32] = "ETA --";
     if (done_ > 0 && done_ < total_) {
       std::snprintf(eta, sizeof(eta), "ETA %.0f s", elapsed_s / done_ * (total_ - done_));
     } else if (done_ == total_) {
       std::snprintf(eta, sizeof(eta), "%.1f s", elapsed_s);
     }
-    out_ << "\r[" << bar << "] " << done_ << "/" << total_ << " " << eta << "   " << std::flush;
+    out_ << "\r" << progress_bar(total_ ? static_cast<double>(done_) / total_ : 1.0) << done_ << "/" << total_ << " "
+         << eta << "   " << std::flush;
   }
 
   std::ostream& out_;
@@ -85,6 +83,14 @@ class Progress {
 };
 
 }  // namespace
+
+std::string progress_bar(double fraction) {
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(kWidth * std::clamp(fraction, 0.0, 1.0));
+  std::string bar(filled, '#');
+  bar.resize(kWidth, '.');
+  return "[" + bar + "] ";
+}
 
 std::vector<RunResult> run_batch(const std::vector<Scenario>& scenarios,
                                  const std::map<std::string, sim::ModelPtr>& scenes, const BatchOptions& options,

@@ -44,6 +44,10 @@ std::vector<RunResult> run_batch(const std::vector<Scenario>& scenarios,
                                  const std::map<std::string, sim::ModelPtr>& scenes, const BatchOptions& options,
                                  std::ostream& progress, bool progress_is_terminal);
 
+// "[#########.....................] " for fraction (0..1) of a bar 30 wide, as batch and render
+// draw it on a terminal.
+std::string progress_bar(double fraction);
+
 // The readable table printed after a batch.
 std::string results_table(const std::vector<RunResult>& results);
 

@@ -18,5 +18,6 @@ void add_merge_command(CLI::App& app, int* exit_code);
 void add_plot_command(CLI::App& app, int* exit_code);
 void add_regress_command(CLI::App& app, int* exit_code);
 void add_render_command(CLI::App& app, int* exit_code);
+void add_report_command(CLI::App& app, int* exit_code);
 
 }  // namespace ltsim::tools

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   ltsim::tools::add_plot_command(app, &exit_code);
   ltsim::tools::add_regress_command(app, &exit_code);
   ltsim::tools::add_render_command(app, &exit_code);
+  ltsim::tools::add_report_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

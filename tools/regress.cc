@@ -12,10 +12,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/xml_text.h"
 #include "tools/sweep.h"
 #include "tools/yaml_errors.h"
 
 namespace ltsim::tools {
+
+using sim::xml_escaped;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -244,20 +248,6 @@ int severity(Verdict verdict) {
     case Verdict::kOk: return 3;
   }
   return 3;
-}
-
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += static_cast<unsigned char>(c) < 0x20 && c != '\n' ? ' ' : c;
-    }
-  }
-  return out;
 }
 
 std::string figure_line(const FigureComparison& c) {

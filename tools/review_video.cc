@@ -7,6 +7,7 @@
 #include "controller/force_controller.h"
 #include "sim/robot_model.h"
 #include "sim/units.h"
+#include "tools/plot_command.h"
 #include "tools/runner.h"
 
 namespace ltsim::tools {
@@ -139,7 +140,8 @@ std::string branch_label(double branch_code) {
   return label;
 }
 
-ReviewFrameComposer::ReviewFrameComposer(const Scenario& scenario, int strip_panels, double plot_window_s)
+ReviewFrameComposer::ReviewFrameComposer(const Scenario& scenario, int strip_panels, double plot_window_s,
+                                         double plot_from_s)
     : scenario_(scenario), axis_(controlled_axis(scenario)) {
   const std::string a = kAxisNames[axis_];
   columns_ = {column("t_s"),           column("f_switch"),         column("F1" + a + "_N"),
@@ -147,12 +149,22 @@ ReviewFrameComposer::ReviewFrameComposer(const Scenario& scenario, int strip_pan
               column("beta" + a),      column("branch" + a),       column("posx_mm"),
               column("F2x_N"),         column("contact_force_N")};
   std::vector<sim::PlotPanel> panels = {
-      {"force " + a, "N", {{"F1", kF1Rgb, {}, {}}, {"F2", kF2Rgb, {}, {}}}},
-      {"velocity " + a, "mm/s", {{"dv", kDvRgb, {}, {}}, {"v zone", kZoneVelocityRgb, {}, {}}}},
-      {"beta " + a, "", {{"", kBetaRgb, {}, {}}}}};
+      {"force " + a, "N", {{"F1", kF1Rgb, {}, {}}, {"F2", kF2Rgb, {}, {}}}, {}},
+      {"velocity " + a, "mm/s", {{"dv", kDvRgb, {}, {}}, {"v zone", kZoneVelocityRgb, {}, {}}}, {}},
+      {"beta " + a, "", {{"", kBetaRgb, {}, {}}}, {}}};
+  panels[0].levels = expect_levels(scenario.expect, "F2");
+  panels[2].levels = expect_levels(scenario.expect, "beta");
+  // A strip's title line has room for one name: the colour says the rest (README).
+  for (sim::PlotPanel& panel : panels) {
+    for (std::size_t i = 0; i < panel.levels.size(); ++i) {
+      panel.levels[i].name = i == 0 ? "expect" : "";
+      panel.levels[i].series = panel.series.front().name == "F1" ? "F2" : "";
+    }
+  }
   panels.resize(std::clamp(strip_panels, 0, kMaxStripPanels));
   overlay_.plots = std::move(panels);
   overlay_.plot_window_s = plot_window_s;
+  overlay_.plot_from_s = plot_from_s;
 }
 
 void ReviewFrameComposer::add_sample(const std::vector<double>& row) {
@@ -201,6 +213,23 @@ const sim::FrameOverlay& ReviewFrameComposer::overlay(const sim::World& world) {
   return overlay_;
 }
 
+
+ReviewVideoSettings review_video_settings(const VideoSpec& spec, const Scenario& scenario,
+                                          std::optional<double> t_peak_s) {
+  ReviewVideoSettings settings;
+  settings.camera = spec.camera;
+  settings.width = spec.width;
+  settings.height = spec.height;
+  settings.fps = spec.fps;
+  settings.slowmo = spec.slowmo;
+  if (spec.window) {
+    const std::array<double, 2> span = resolved_window_s(*spec.window, t_peak_s, scenario.duration_s);
+    settings.from_s = span[0];
+    settings.to_s = span[1];
+  }
+  return settings;
+}
+
 void validate_review_video(const ReviewVideoSettings& settings, const Scenario& scenario, const mjModel* model) {
   const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
   if (settings.width < kMinVideoWidth || settings.height < kMinVideoHeight) {
@@ -247,7 +276,7 @@ void validate_review_video(const ReviewVideoSettings& settings, const Scenario& 
 ReviewVideo::ReviewVideo(const Scenario& scenario, const mjModel* model, const ReviewVideoSettings& settings)
     : settings_(validated(settings, scenario, model)),
       clock_(clock_for(settings_, scenario)),
-      composer_(scenario, strip_panels_for(settings_.width, settings_.height), plot_window_s(clock_)),
+      composer_(scenario, strip_panels_for(settings_.width, settings_.height), plot_window_s(clock_), clock_.from_s),
       renderer_(model, settings_.width, settings_.height),
       encoder_(video_settings(settings_)) {}
 

@@ -5,6 +5,7 @@
 // the wall in its preset's colour), and the rendering and encoding. The video only reads the
 // world: a run with a video has the same results as one without.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -62,8 +63,10 @@ constexpr double kForceArrowLength_m_per_N = 0.5e-3;
 // Builds each frame's overlay from the log rows seen so far; no rendering, no GL.
 class ReviewFrameComposer {
  public:
-  // plot_window_s: the strip plots' time span; strip_panels: how many of them (0..3).
-  ReviewFrameComposer(const Scenario& scenario, int strip_panels, double plot_window_s);
+  // plot_window_s: the strip plots' time span, whose axis starts no earlier than plot_from_s
+  // (the video's first time); strip_panels: how many of them (0..3). The scenario's expect
+  // bounds on F2 and beta are drawn as lines on the force and beta panels.
+  ReviewFrameComposer(const Scenario& scenario, int strip_panels, double plot_window_s, double plot_from_s = 0.0);
 
   // Records one log row (log_columns() order) into the strip plots and the peak |F2|.
   void add_sample(const std::vector<double>& row);
@@ -97,13 +100,14 @@ struct ReviewVideoSettings {
   std::optional<double> to_s;  // none: the scenario's duration
 };
 
-// Frames smaller than this are refused: below it MuJoCo's text covers most of the picture.
-constexpr int kMinVideoWidth = 160;
-constexpr int kMinVideoHeight = 120;
-constexpr double kMaxVideoFps = 240.0;
-constexpr double kMaxSlowmo = 1000.0;
+// The frame size, fps and slowmo bounds are the scenario's (kMinVideoWidth etc., scenario.h).
 // The strip plots span this much video time (less when the video is shorter).
 constexpr double kStripWindowVideo_s = 3.0;
+
+// One of the scenario's videos (VideoSpec) as settings: the window as from_s / to_s, an impact
+// window around t_peak_s (std::logic_error when the spec asks for it and t_peak_s is none).
+ReviewVideoSettings review_video_settings(const VideoSpec& spec, const Scenario& scenario,
+                                          std::optional<double> t_peak_s);
 
 // Everything that would stop the video, checked before anything is simulated: frame size (even
 // for H.264, within the scene's offscreen buffer), fps, slowmo, the time window, the camera, the

@@ -13,6 +13,8 @@
 #include "tools/batch.h"
 #include "tools/batch_review.h"
 #include "tools/commands.h"
+#include "tools/plot_command.h"
+#include "tools/report.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -74,6 +76,9 @@ struct BatchCommandOptions {
   bool no_log = false;
   int log_every = 1;
   BatchReview review;  // batch only
+  std::string video_size;
+  std::string video_window;
+  bool report = false;
 };
 
 int run_scenarios(const BatchCommandOptions& o) {
@@ -90,6 +95,13 @@ int run_scenarios(const BatchCommandOptions& o) {
     std::cerr << "error: --log-every must be >= 1\n";
     return kExitBadInput;
   }
+  BatchReview review = o.review;
+  std::string message;
+  if (!parse_size_and_window(o.video_size, "--video-size", o.video_window, "--video-window", &review.overrides,
+                             &message)) {
+    std::cerr << "error: " << message << '\n';
+    return kExitBadInput;
+  }
   bool had_bad_input = false;
   const std::vector<Scenario> scenarios = collect_scenarios(o.paths, shard, &had_bad_input);
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
@@ -99,15 +111,15 @@ int run_scenarios(const BatchCommandOptions& o) {
   options.output_dir = o.output_dir;
   options.run.keep_log = !o.no_log;
   options.run.log_every = o.log_every;
-  if (o.review.video || o.review.plots) {
+  if (review.video || review.plots) {
     try {
-      validate_batch_review(scenarios, *scenes, options.output_dir, o.review);
+      validate_batch_review(scenarios, *scenes, options.output_dir, review);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';
       return kExitBadInput;
     }
-    options.run_one = [&options, &o](const Scenario& scenario, const mjModel* model) {
-      return run_with_review(scenario, model, options.run, options.output_dir, o.review);
+    options.run_one = [&options, &review](const Scenario& scenario, const mjModel* model) {
+      return run_with_review(scenario, model, options.run, options.output_dir, review);
     };
   }
   const std::vector<RunResult> results =
@@ -120,6 +132,7 @@ int run_scenarios(const BatchCommandOptions& o) {
     return kExitBadInput;
   }
   std::cout << results_table(results);
+  if (o.report && write_report(options.output_dir, std::cerr) != kExitOk) return kExitBadInput;
   if (had_bad_input) return kExitBadInput;
   const bool all_pass = std::all_of(results.begin(), results.end(),
                                     [](const RunResult& r) { return run_status(r) == "ok"; });
@@ -158,6 +171,13 @@ void add_batch_command(CLI::App& app, int* exit_code) {
                   "also render DIR/NAME/video.mp4 for each scenario marked video: true (like ltsim render)");
   batch->add_flag("--plots", options->review.plots,
                   "also draw DIR/NAME/main.png and control.png for each scenario (like ltsim plot)");
+  batch->add_option("--video-camera", options->review.overrides.camera, "every video from this camera of the scene");
+  batch->add_option("--video-size", options->video_size, "every video's frame size, WIDTHxHEIGHT");
+  batch->add_option("--video-fps", options->review.overrides.fps, "every video's frames per second");
+  batch->add_option("--video-slowmo", options->review.overrides.slowmo, "every video this many times slower");
+  batch->add_option("--video-window", options->video_window,
+                    "every video over T0,T1 (s), or impact: peak F2 +- 0.1 s");
+  batch->add_flag("--report", options->report, "also write DIR/index.html (like ltsim report DIR)");
   batch->callback([options, exit_code]() { *exit_code = run_scenarios(*options); });
 }
 

@@ -256,7 +256,7 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
       if (options.on_sample) options.on_sample(*physics_world, row);
     }
 
-    if (k == samples) break;
+    if (k == samples || t_s >= options.stop_after_s) break;
     if (cell.step_to_next_sample() != sim::WorldStepResult::kOk) {
       result.failed = true;
       result.failure_reason = cell.failure_reason();

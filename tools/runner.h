@@ -6,6 +6,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,6 +28,9 @@ struct RunOptions {
   // Called after every sample's row with the MuJoCo world, e.g. for a video frame. MuJoCo runs
   // only: run_scenario throws std::invalid_argument for a robot.model: rigid run with it set.
   std::function<void(const sim::World& world, const std::vector<double>& row)> on_sample;
+  // The run stops after the first sample at or after this time (a replay up to a video's end):
+  // its figures are then of that part only.
+  double stop_after_s = std::numeric_limits<double>::infinity();
 };
 
 struct ExpectResult {

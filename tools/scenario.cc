@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -58,6 +59,14 @@ Eigen::Vector3d force_at(const ForceProfile& profile, double t_s) {
     return held + fraction * (next->force_N - held);
   }
   return held;
+}
+
+std::array<double, 2> resolved_window_s(const TimeWindow& window, std::optional<double> t_peak_s, double end_s) {
+  if (!window.impact) return window.span_s;
+  if (!t_peak_s || !std::isfinite(*t_peak_s)) {
+    throw std::invalid_argument("window impact: the run has no peak F2 time (t_peak_s)");
+  }
+  return {std::max(0.0, *t_peak_s - kImpactHalfWindow_s), std::min(end_s, *t_peak_s + kImpactHalfWindow_s)};
 }
 
 std::optional<double> ScaledForceProfile::first_change_from(double from_s) const {

@@ -170,6 +170,40 @@ struct ExpectBound {
   bool holds(double value) const;
 };
 
+// One review video of `video:`, rendered by `ltsim batch --video` into DIR/NAME/<name>.mp4.
+// Bounds checked at load; the camera and the scene's offscreen buffer when a batch starts.
+constexpr int kMinVideoWidth = 160;  // below it MuJoCo's text covers most of the picture
+constexpr int kMinVideoHeight = 120;
+constexpr int kMaxVideoSide = 4096;
+constexpr double kMaxVideoFps = 240.0;
+constexpr double kMaxSlowmo = 1000.0;
+// window: impact spans this much either side of the peak |F2| (t_peak_s): a crash's approach,
+// impact and first rebound at the thesis's speeds (at most 100 mm/s: 10 mm of travel).
+constexpr double kImpactHalfWindow_s = 0.1;
+
+// A span of a run's time: [t0_s, t1_s], or `impact`: kImpactHalfWindow_s either side of t_peak_s.
+struct TimeWindow {
+  bool impact = false;
+  std::array<double, 2> span_s{0.0, 0.0};  // when not impact
+};
+
+// The span of `window`; an impact window is clipped to [0, end_s]. std::invalid_argument for an
+// impact window without a t_peak_s (a run without a peak, e.g. a failed one).
+std::array<double, 2> resolved_window_s(const TimeWindow& window, std::optional<double> t_peak_s, double end_s);
+
+struct VideoSpec {
+  std::string name = "video";  // folder-safe; unique in the scenario
+  std::string camera = "overview";
+  int width = 1280;
+  int height = 720;
+  double fps = 30.0;
+  double slowmo = 1.0;
+  std::optional<TimeWindow> window;  // none: the whole run
+  bool first_variant_only = false;  // variants: first, for a sweep
+  int line = 0;  // the entry's position in source_file, for batch-level errors
+  int column = 0;
+};
+
 // One `sweep:` entry: a dotted key path and its values as written in the file.
 struct SweepAxis {
   std::string key_path;
@@ -194,7 +228,7 @@ struct Scenario {
   ScaledForceProfile disturbance_F2;  // disturbance.F2: an external force on the tool
   SwitchProfile f_switch{{0.0, true}};
   std::vector<ExpectBound> expect;  // in file order
-  bool video = false;               // render this run in `ltsim batch --video`
+  std::vector<VideoSpec> videos;    // `video:`; empty: none
   std::vector<SweepAxis> sweep;     // in file order; empty for a sweep variant
 
   // Where it came from. source_yaml is the text the scenario was loaded from; for a sweep variant

@@ -35,6 +35,8 @@ const Names kDisturbanceKeys{"F2", "F2_scale"};
 const Names kForcePointKeys{"t", "force", "ramp"};
 const Names kSwitchPointKeys{"t", "on"};
 const Names kBoundKeys{"min", "max"};
+const Names kVideoKeys{"name", "camera", "width", "height", "fps", "slowmo", "window", "variants"};
+const Names kVideoVariants{"all", "first"};
 
 std::string format_number(double value) {
   std::ostringstream text;
@@ -651,6 +653,112 @@ void read_sweep(Reader& r, const YAML::Node& node, std::vector<SweepAxis>* out) 
   }
 }
 
+// An even side within bounds: H.264 (yuv420p) needs even frame sizes.
+std::optional<int> read_video_side(Reader& r, const Field& f, int min) {
+  const std::optional<long long> side = r.integer_within(f, min, kMaxVideoSide);
+  if (!side) return std::nullopt;
+  if (*side % 2 != 0) {
+    r.error(f.node, f.path, "must be even: H.264 video (yuv420p) needs an even width and height (got " +
+                                f.node.Scalar() + ")");
+    return std::nullopt;
+  }
+  return static_cast<int>(*side);
+}
+
+void read_video_window(Reader& r, const Field& f, double duration_s, VideoSpec* spec) {
+  if (f.node.IsScalar() && f.node.Scalar() == "impact") {
+    spec->window = TimeWindow{true, {0.0, 0.0}};
+    return;
+  }
+  if (!f.node.IsSequence()) {
+    r.error(f.node, f.path, "expected impact or a list [t0, t1] of two times in s");
+    return;
+  }
+  const std::optional<std::vector<double>> window = r.numbers(f, 2);
+  if (!window) return;
+  const double t0_s = (*window)[0];
+  const double t1_s = (*window)[1];
+  // duration_s is 0 when the file's duration is invalid (reported already).
+  if (!(t0_s >= 0.0 && t0_s < t1_s && (t1_s <= duration_s || duration_s == 0.0))) {
+    r.error(f.node, f.path,
+            "needs 0 <= t0 < t1 <= duration = " + format_number(duration_s) + " s (got [" + format_number(t0_s) +
+                ", " + format_number(t1_s) + "])");
+    return;
+  }
+  spec->window = TimeWindow{false, {t0_s, t1_s}};
+}
+
+VideoSpec video_at(const YAML::Node& node) {
+  VideoSpec spec;
+  const SourcePosition position = position_of(node);
+  spec.line = position.line;
+  spec.column = position.column;
+  return spec;
+}
+
+VideoSpec read_video(Reader& r, const YAML::Node& node, const std::string& path, double duration_s) {
+  VideoSpec spec = video_at(node);
+  if (!r.mapping(node, path, &kVideoKeys)) return spec;
+  const Field name = field(node, path, "name");
+  if (const auto text = r.text(name)) {
+    if (is_folder_safe_name(*text) && text->size() <= kMaxNameLength) {
+      spec.name = *text;
+    } else {
+      r.error(name.node, name.path, "'" + *text + "' is not a file-safe name: use letters, digits and _ . = - only");
+    }
+  }
+  if (const auto camera = r.text(field(node, path, "camera"))) spec.camera = *camera;
+  if (const auto width = read_video_side(r, field(node, path, "width"), kMinVideoWidth)) spec.width = *width;
+  if (const auto height = read_video_side(r, field(node, path, "height"), kMinVideoHeight)) spec.height = *height;
+  const auto in_open_closed = [&r](const Field& f, double max) {
+    return r.number(f, [max](double v) { return v > 0.0 && v <= max; }, "must be in (0, " + format_number(max) + "]");
+  };
+  if (const auto fps = in_open_closed(field(node, path, "fps"), kMaxVideoFps)) spec.fps = *fps;
+  if (const auto slowmo = in_open_closed(field(node, path, "slowmo"), kMaxSlowmo)) spec.slowmo = *slowmo;
+  const Field window = field(node, path, "window");
+  if (window.present()) read_video_window(r, window, duration_s, &spec);
+  if (const auto variants = read_choice(r, field(node, path, "variants"), "variants", kVideoVariants)) {
+    spec.first_variant_only = *variants == 1;
+  }
+  return spec;
+}
+
+// video: true | false | {settings} | [{settings}, ...].
+void read_videos(Reader& r, const Field& f, const Scenario& s, std::vector<VideoSpec>* out) {
+  std::vector<VideoSpec> videos;
+  bool on = false;
+  if (f.node.IsScalar()) {
+    const std::optional<bool> render = r.boolean(f);
+    if (!render) return;
+    on = *render;
+    if (on) videos.push_back(video_at(f.node));
+  } else if (f.node.IsMap()) {
+    on = true;
+    videos.push_back(read_video(r, f.node, f.path, s.duration_s));
+  } else if (f.node.IsSequence() && f.node.size() > 0) {
+    on = true;
+    for (std::size_t i = 0; i < f.node.size(); ++i) {
+      videos.push_back(read_video(r, f.node[i], indexed(f.path, i), s.duration_s));
+      for (std::size_t j = 0; j < i; ++j) {
+        if (videos[j].name == videos[i].name) {
+          r.error(f.node[i], indexed(f.path, i) + ".name",
+                  "'" + videos[i].name + "' is the name of video[" + std::to_string(j) +
+                      "] too: each video needs its own name (its file NAME.mp4)");
+        }
+      }
+    }
+  } else {
+    r.error(f.node, f.path, "expected true, false, a mapping of video settings or a list of them");
+    return;
+  }
+  if (on && s.robot.model == RobotModel::kRigid) {
+    r.error(f.node, f.path, std::string(f.node.IsScalar() ? "true" : "a video") +
+                                " needs robot.model: mujoco; the rigid model has no physics scene to render");
+    return;
+  }
+  *out = std::move(videos);
+}
+
 void read_scenario(Reader& r, const YAML::Node& root, Scenario* s) {
   if (!root.IsMap()) {
     r.error(root, "", root.IsNull() ? "empty file: expected a scenario mapping (name, duration, ...)"
@@ -695,14 +803,7 @@ void read_scenario(Reader& r, const YAML::Node& root, Scenario* s) {
   const YAML::Node expect = root["expect"];
   if (expect.IsDefined()) read_expect(r, expect, &s->expect);
   const Field video = field(root, "", "video");
-  if (const auto render = r.boolean(video)) {
-    if (*render && s->robot.model == RobotModel::kRigid) {
-      r.error(video.node, video.path,
-              "true needs robot.model: mujoco; the rigid model has no physics scene to render");
-    } else {
-      s->video = *render;
-    }
-  }
+  if (video.present()) read_videos(r, video, *s, &s->videos);
   const YAML::Node sweep = root["sweep"];
   if (sweep.IsDefined()) read_sweep(r, sweep, &s->sweep);
 }

@@ -7,6 +7,8 @@ packages=(
   # libqhull-dev: the headers that Debian's mujoco CMake target lists as an include path
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
   libosmesa6-dev zlib1g-dev ffmpeg
+  # chromium: the report's test opens it in a real browser (headless)
+  chromium
   libgtest-dev googletest libbenchmark-dev
 )
 missing=()

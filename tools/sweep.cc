@@ -156,6 +156,12 @@ Loaded<std::vector<Scenario>> expand_sweep(const Scenario& scenario) {
     if (!variant.ok()) continue;
     variant.value->base_name = scenario.name;
     variant.value->sweep_point = std::move(point);
+    // The first variant takes every axis's first value: the file's nominal case.
+    std::vector<VideoSpec>& videos = variant.value->videos;
+    if (index > 0) {
+      videos.erase(std::remove_if(videos.begin(), videos.end(), [](const VideoSpec& v) { return v.first_variant_only; }),
+                   videos.end());
+    }
     variants.push_back(std::move(*variant.value));
   }
   if (!errors.empty()) {

@@ -76,7 +76,7 @@ FrameOverlay overlay_with_plots() {
   overlay.branch = "restrictive";
   overlay.plot_window_s = 1.0;
   for (int p = 0; p < 3; ++p) {
-    PlotPanel panel{"signal", "N", {}};
+    PlotPanel panel{"signal", "N", {}, {}};
     for (int s = 0; s < 2; ++s) {
       PlotSeries series{
           s == 0 ? "a" : "b", {s == 0 ? 0.9f : 0.1f, 0.2f, s == 0 ? 0.1f : 0.9f}, {}, {}};

@@ -50,6 +50,66 @@ PlotSeries ramp(int count, double dt_s) {
   return series;
 }
 
+// A tick value is round when it is a whole multiple of a 1-2-5 step.
+bool is_multiple(double value, double step) {
+  return std::abs(value / step - std::round(value / step)) < 1e-9;
+}
+
+TEST(StripTimeAxisTest, TicksAreRoundAndTheAxisStartsAtTheVideosStart) {
+  // A 3 s window with up to 5 intervals: steps of 1 s, [0, 3] until the run passes 3 s.
+  for (const double t_s : {0.0, 0.5, 2.9}) {
+    const AxisTicks axis = strip_time_axis(t_s, 3.0, 0.0, 5);
+    EXPECT_DOUBLE_EQ(axis.low, 0.0) << t_s;
+    EXPECT_DOUBLE_EQ(axis.high, 3.0) << t_s;
+    EXPECT_EQ(axis.tick_count, 4) << t_s;
+  }
+  // Past it, the axis ends at t rounded up to a step and keeps its width.
+  const AxisTicks later = strip_time_axis(4.2, 3.0, 0.0, 5);
+  EXPECT_DOUBLE_EQ(later.high, 5.0);
+  EXPECT_DOUBLE_EQ(later.low, 2.0);
+  // An impact window from 0.284 s, 0.2 s wide: steps of 0.05 s from 0.25 s, never negative.
+  for (const double t_s : {0.284, 0.35, 0.48}) {
+    const AxisTicks axis = strip_time_axis(t_s, 0.2, 0.284, 5);
+    const double step = (axis.high - axis.low) / (axis.tick_count - 1);
+    EXPECT_NEAR(step, 0.05, 1e-12);
+    EXPECT_TRUE(is_multiple(axis.low, step)) << axis.low;
+    EXPECT_GE(axis.low, 0.25 - 1e-12);
+    EXPECT_LE(axis.low, t_s);
+    EXPECT_GE(axis.high, t_s);
+  }
+}
+
+TEST(PlotLevelTest, AMagnitudeIsDrawnOnTheSideOfItsSignal) {
+  const PlotLevel bound{"peak", 440.0, true, "F2"};
+  EXPECT_EQ(level_position(bound, -300.0, 20.0), -440.0);  // a crash pushes F2 negative
+  EXPECT_EQ(level_position(bound, -5.0, 20.0), 440.0);
+  EXPECT_EQ(level_position(bound, std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()),
+            440.0);  // nothing visible
+  EXPECT_EQ(level_position({"v", -3.0, false, ""}, 0.0, 10.0), -3.0);  // a plain level stays
+  // It follows its own series, not the panel's other ones.
+  PlotPanel panel{"force", "N", {{"F1", {}, {0.0}, {50.0}}, {"F2", {}, {0.0}, {-30.0}}}, {bound}};
+  const std::vector<std::vector<std::array<float, 2>>> points = {{{0.f, 50.f}}, {{0.f, -30.f}}};
+  const std::array<double, 2> extremes = level_extremes(panel, bound, points);
+  EXPECT_EQ(extremes[0], -30.0);
+  EXPECT_EQ(extremes[1], -30.0);
+}
+
+TEST(FigureSvgTest, HasOnePolylinePerSeriesADashedLevelAndTheTitle) {
+  PlotPanel panel{"F2", "N", {{"x", {}, {0.0, 1.0, 2.0}, {0.0, -5.0, -1.0}}}, {{"peak_F2_N max", 8.0, true, ""}}};
+  const std::string svg = figure_svg({panel, panel}, 1, 640, 480, {"crash & co", {}});
+  EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
+  std::size_t polylines = 0;
+  for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) {
+    ++polylines;
+  }
+  EXPECT_EQ(polylines, 2u);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+  EXPECT_NE(svg.find("crash &amp; co"), std::string::npos);  // escaped
+  EXPECT_NE(svg.find(">t (s)<"), std::string::npos);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+}
+
 TEST(DecimateMinMaxTest, KeepsEveryVisiblePointUnderTheLimit) {
   PlotSeries series = ramp(10, 0.1);
   series.value[4] = std::nan("");

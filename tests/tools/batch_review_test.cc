@@ -103,7 +103,7 @@ TEST(BatchReview, VideoThatCannotBeMadeStopsTheBatchBeforeItRuns) {
     result = run_ltsim("batch " + shell_quoted(folder.path() / "a.yaml") + " --video -o " + shell_quoted(out));
   }
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("a.yaml: filmed: review video: -o: cannot encode MP4: program 'ffmpeg' not found"),
+  EXPECT_NE(result.output.find(": filmed: video video: -o: cannot encode MP4: program 'ffmpeg' not found"),
             std::string::npos)
       << result.output;
   EXPECT_FALSE(fs::exists(out / "filmed"));

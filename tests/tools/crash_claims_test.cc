@@ -271,7 +271,7 @@ TEST(CrashClaims, FmodProtectsTheToolIn500NPerMmCrashAt50N) {
   // controller then taps it (README, "Convergence"); the claim is the controller's on a rigid arm.
   Scenario rigid_scenario = fmod_scenario;
   rigid_scenario.robot.model = RobotModel::kRigid;
-  rigid_scenario.video = false;
+  rigid_scenario.videos.clear();
   const CrashRun fmod_rigid = run_with_log(rigid_scenario);
   ASSERT_FALSE(fmod_rigid.result.failed) << fmod_rigid.result.failure_reason;
   const CrashPhysics rigid_crash = crash_physics(fmod_rigid);

@@ -126,16 +126,19 @@ Figure plot_synthetic_run(const std::vector<std::string>& extra_arguments) {
 }
 
 // The figure is width x height; each of its `panels` stacked cells draws lines (far more pixels
-// than a legend) in the `shown` colours and nothing in the `hidden` ones.
+// than a legend's name of a few letters, under 100) in the `shown` colours and nothing in the
+// `hidden` ones.
 void expect_panels(const Figure& figure, int width, int height, int panels,
                    const std::vector<sim::Rgb>& shown, const std::vector<sim::Rgb>& hidden) {
   ASSERT_EQ(figure.width, width);
   ASSERT_EQ(figure.height, height);
   ASSERT_EQ(figure.rgb.size(), static_cast<std::size_t>(width) * height * 3);
-  const std::vector<mjrRect> cells = sim::grid_cells(panels, 1, {0, 0, width, height});
+  // Under the default title.
+  const int title = sim::figure_title_height(height, {"a title", {}});
+  const std::vector<mjrRect> cells = sim::grid_cells(panels, 1, {0, 0, width, height - title});
   for (int panel = 0; panel < panels; ++panel) {
     for (const sim::Rgb& colour : shown)
-      EXPECT_GT(count_colour(figure, cells[panel], colour), 300) << panel;
+      EXPECT_GT(count_colour(figure, cells[panel], colour), 200) << panel;
     for (const sim::Rgb& colour : hidden)
       EXPECT_EQ(count_colour(figure, cells[panel], colour), 0) << panel;
   }

@@ -41,6 +41,9 @@ constexpr int kFps = 30;
 // these show only the scene.
 constexpr int kTextRows = 4 * 18;
 
+// Every render writes its run folder: into the test's folder, not the working directory.
+std::string render_in(const fs::path& folder) { return "render --results " + shell_quoted(folder / "results") + " "; }
+
 std::string frame_name(int n) {
   char name[32];
   std::snprintf(name, sizeof(name), "frame_%06d.png", n);
@@ -57,10 +60,10 @@ class RenderCommand : public ::testing::Test {
     // An X display that does not exist: rendering must not try one.
     const testing::ScopedEnvironment no_display("DISPLAY", ":99");
     mp4_run_ =
-        run_ltsim("render " + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("crash.mp4")) + size);
+        run_ltsim(render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("crash.mp4")) + size);
     for (const char* frames : {"frames_a", "frames_b"}) {
       const auto result =
-          run_ltsim("render " + shell_quoted(path("crash.yaml")) + " --frames " + shell_quoted(path(frames)) + size);
+          run_ltsim(render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " --frames " + shell_quoted(path(frames)) + size);
       ASSERT_EQ(result.exit_code, 0) << result.output;
     }
   }
@@ -151,7 +154,7 @@ TEST_F(RenderCommand, SceneChangesWhileTheArmMovesAndOnlyThen) {
 }
 
 TEST_F(RenderCommand, UnknownCameraExitsTwoListingTheCameras) {
-  const auto result = run_ltsim("render " + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("bad.mp4")) +
+  const auto result = run_ltsim(render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("bad.mp4")) +
                                 " --camera top");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("--camera: unknown camera 'top'"), std::string::npos) << result.output;
@@ -162,7 +165,7 @@ TEST_F(RenderCommand, UnknownCameraExitsTwoListingTheCameras) {
 }
 
 TEST_F(RenderCommand, OddSizeForH264ExitsTwo) {
-  const auto result = run_ltsim("render " + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("bad.mp4")) +
+  const auto result = run_ltsim(render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("bad.mp4")) +
                                 " --size 321x240");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("--size: H.264 video (yuv420p) needs an even width and height, got 321x240"),
@@ -176,7 +179,7 @@ TEST_F(RenderCommand, UnwritableOutputExitsTwo) {
   // that is a file, cannot be written by anyone.
   write_text(path("a_file"), "x");
   for (const fs::path& output : {path("missing") / "crash.mp4", path("a_file") / "crash.mp4"}) {
-    const auto result = run_ltsim("render " + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(output));
+    const auto result = run_ltsim(render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(output));
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("-o: cannot write video " + output.string()), std::string::npos) << result.output;
     EXPECT_EQ(result.output.find("peak_F2_N"), std::string::npos) << result.output;
@@ -188,7 +191,7 @@ TEST_F(RenderCommand, NoFfmpegOnPathExitsTwo) {
   testing::ProcessResult result;
   {
     testing::ScopedEnvironment path_without_ffmpeg("PATH", path("empty_bin").string());
-    result = run_ltsim("render " + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("bad.mp4")));
+    result = run_ltsim(render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " -o " + shell_quoted(path("bad.mp4")));
   }
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("-o: cannot encode MP4: program 'ffmpeg' not found on PATH"), std::string::npos)
@@ -197,23 +200,46 @@ TEST_F(RenderCommand, NoFfmpegOnPathExitsTwo) {
 }
 
 TEST_F(RenderCommand, WindowOutsideTheRunOrNoOutputExitsTwo) {
-  const std::string render = "render " + shell_quoted(path("crash.yaml")) + " ";
+  const std::string render = render_in(folder_->path()) + shell_quoted(path("crash.yaml")) + " ";
   auto result = run_ltsim(render + "-o " + shell_quoted(path("bad.mp4")) + " --from 0.5 --to 1.5");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("--to: "), std::string::npos) << result.output;
-  result = run_ltsim(render);
+  result = run_ltsim(render + "-o " + shell_quoted(path("bad.mp4")) + " --frames " + shell_quoted(path("bad")));
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("give either -o FILE.mp4 or --frames DIR"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("give either -o FILE.mp4 or --frames DIR, not both"), std::string::npos)
+      << result.output;
+  result = run_ltsim(render + "--window 0.5");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("--window: expected impact or T0,T1"), std::string::npos) << result.output;
   result = run_ltsim(render + "-o " + shell_quoted(path("bad.mp4")) + " --size 640by480");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("--size: expected WIDTHxHEIGHT"), std::string::npos) << result.output;
+}
+
+// Without -o or --frames: the run folder as `ltsim run` writes it, with the video in it; an
+// impact window's video has fps * slowmo frames a simulated second over peak F2 +- 0.1 s.
+TEST_F(RenderCommand, WritesTheRunFolderWithAnImpactCloseUp) {
+  const fs::path results = path("folder");
+  const auto result = run_ltsim("render --results " + shell_quoted(results) + " " + shell_quoted(path("crash.yaml")) +
+                                " --size 320x240 --camera wall_side --slowmo 10 --window impact");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  for (const char* file : {"log.csv", "summary.json", "video.mp4"}) EXPECT_TRUE(fs::exists(results / "crash" / file));
+  // 0.2 s x 10 x 30 fps.
+  const std::string probe = testing::probe_video_stream(results / "crash" / "video.mp4");
+  EXPECT_NE(probe.find("nb_read_frames=60\n"), std::string::npos) << probe;
+  // Nothing left beside the folder.
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(results)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  // Not a terminal: progress is lines, at most one a second.
+  EXPECT_EQ(result.output.find('\r'), std::string::npos);
 }
 
 // The rigid model has no physics scene to draw: refused before anything runs, as bad input.
 TEST(RenderCommandRigidModel, ExitsTwoNamingTheKey) {
   TemporaryFolder folder("render_rigid");
   write_text(folder.path() / "rigid.yaml", std::string(kCrashYaml) + "robot: {model: rigid}\n");
-  const auto result = run_ltsim("render " + shell_quoted(folder.path() / "rigid.yaml") + " -o " +
+  const auto result = run_ltsim(render_in(folder.path()) + shell_quoted(folder.path() / "rigid.yaml") + " -o " +
                                 shell_quoted(folder.path() / "rigid.mp4"));
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("rigid.yaml: error: robot.model: rigid: nothing to render; a review video needs "

@@ -127,7 +127,7 @@ TEST(Runner, HoldFiguresOfACrashFollowTheLog) {
 
 Scenario rigid(Scenario scenario) {
   scenario.robot.model = RobotModel::kRigid;
-  scenario.video = false;
+  scenario.videos.clear();
   return scenario;
 }
 

@@ -142,7 +142,7 @@ TEST(LoadScenario, TheIssuesExampleLoadsWithEveryField) {
   EXPECT_EQ(s.expect[1].min, 1.0);
   EXPECT_EQ(s.expect[1].max, 12.0);
 
-  EXPECT_FALSE(s.video);
+  EXPECT_TRUE(s.videos.empty());
   EXPECT_TRUE(s.sweep.empty());
   EXPECT_EQ(s.source_file, "bad.yaml");
   EXPECT_EQ(s.source_yaml, kExample);
@@ -185,7 +185,7 @@ TEST(LoadScenario, DefaultsForEverythingButNameAndDuration) {
   EXPECT_EQ(s.f_switch[0].t_s, 0.0);
   EXPECT_TRUE(s.f_switch[0].on);
   EXPECT_TRUE(s.expect.empty());
-  EXPECT_FALSE(s.video);
+  EXPECT_TRUE(s.videos.empty());
   EXPECT_TRUE(s.sweep.empty());
 }
 
@@ -198,7 +198,10 @@ TEST(LoadScenario, OptionalKeysBeyondTheExample) {
                                  "wall: {preset: styrofoam, distance_mm: 0, damping_N_s_per_mm: 0.2,\n"
                                  "       crush_force_N: 40, elastic_stiffness_N_per_mm: 80,\n"
                                  "       direction: [3, 4, 0]}\n");
-  EXPECT_TRUE(s.video);
+  ASSERT_EQ(s.videos.size(), 1u);
+  EXPECT_EQ(s.videos[0].name, "video");
+  EXPECT_EQ(s.videos[0].camera, "overview");
+  EXPECT_FALSE(s.videos[0].window);
   EXPECT_EQ(s.operator_F1.scale, 15.0);
   EXPECT_EQ(s.operator_F1.at(1.0), Eigen::Vector3d(15.0, 0.0, 0.0));
   EXPECT_EQ(s.disturbance_F2.scale, -2.0);
@@ -244,8 +247,8 @@ TEST(LoadScenario, RobotModelIsMujocoOrRigid) {
   EXPECT_EQ(rigid.robot.scene_path, sim::default_scene_path());  // its start pose comes from the scene
   EXPECT_EQ(robot_model_names(), (std::vector<std::string>{"mujoco", "rigid"}));
   // Rendering needs the physics; a rigid run without a video is fine.
-  EXPECT_FALSE(scenario_of(kHead + "robot: {model: rigid}\nvideo: false\n").video);
-  EXPECT_TRUE(scenario_of(kHead + "robot: {model: mujoco}\nvideo: true\n").video);
+  EXPECT_TRUE(scenario_of(kHead + "robot: {model: rigid}\nvideo: false\n").videos.empty());
+  EXPECT_EQ(scenario_of(kHead + "robot: {model: mujoco}\nvideo: true\n").videos.size(), 1u);
 }
 
 // The arm's stiffness: unset keeps the scene's springs; a value is the softest TCP axis's, within
@@ -560,6 +563,65 @@ TEST(LoadScenarioErrors, AVideoOfTheRigidModelIsRefused) {
       "error: video: true needs robot.model: mujoco; the rigid model has no physics scene to render";
   EXPECT_EQ(error_of(kHead + "robot: {model: rigid}\nvideo: true\n"), "bad.yaml:4:8: " + message);
   EXPECT_EQ(error_of(kHead + "video: true\nrobot:\n  model: rigid\n"), "bad.yaml:3:8: " + message);
+}
+
+TEST(LoadScenario, VideoSettingsAsAMappingOrAList) {
+  const Scenario one = scenario_of(kHead + "video: {camera: wall_side, width: 640, height: 360, fps: 25, slowmo: 10,"
+                                           " window: [1, 2.5]}\n");
+  ASSERT_EQ(one.videos.size(), 1u);
+  const VideoSpec& v = one.videos[0];
+  EXPECT_EQ(v.name, "video");
+  EXPECT_EQ(v.camera, "wall_side");
+  EXPECT_EQ(v.width, 640);
+  EXPECT_EQ(v.height, 360);
+  EXPECT_EQ(v.fps, 25.0);
+  EXPECT_EQ(v.slowmo, 10.0);
+  ASSERT_TRUE(v.window);
+  EXPECT_FALSE(v.window->impact);
+  EXPECT_EQ(v.window->span_s, (std::array<double, 2>{1.0, 2.5}));
+  const Scenario two =
+      scenario_of(kHead + "video:\n  - {name: video}\n  - {name: impact, window: impact, variants: first}\n");
+  ASSERT_EQ(two.videos.size(), 2u);
+  EXPECT_FALSE(two.videos[0].window);
+  EXPECT_FALSE(two.videos[0].first_variant_only);
+  EXPECT_EQ(two.videos[1].name, "impact");
+  ASSERT_TRUE(two.videos[1].window);
+  EXPECT_TRUE(two.videos[1].window->impact);
+  EXPECT_TRUE(two.videos[1].first_variant_only);
+  EXPECT_EQ(two.videos[1].line, 5);  // for the batch's errors about the camera
+}
+
+TEST(LoadScenario, ImpactWindowIsPeakF2PlusMinusATenthClippedToTheRun) {
+  const TimeWindow impact{true, {}};
+  const auto expect_span = [](std::array<double, 2> span, double t0_s, double t1_s) {
+    EXPECT_NEAR(span[0], t0_s, 1e-12);
+    EXPECT_NEAR(span[1], t1_s, 1e-12);
+  };
+  expect_span(resolved_window_s(impact, 0.384, 10.5), 0.284, 0.484);
+  expect_span(resolved_window_s(impact, 0.05, 10.5), 0.0, 0.15);
+  expect_span(resolved_window_s(impact, 1.95, 2.0), 1.85, 2.0);
+  EXPECT_EQ(resolved_window_s({false, {1.0, 2.0}}, std::nullopt, 3.0), (std::array<double, 2>{1.0, 2.0}));
+  EXPECT_THROW(resolved_window_s(impact, std::nullopt, 3.0), std::invalid_argument);
+}
+
+TEST(LoadScenarioErrors, VideoSettingsOutsideTheirBounds) {
+  // "video: {" is 8 characters.
+  EXPECT_EQ(error_of(kHead + "video: {width: 641}\n"),
+            "bad.yaml:3:16: error: video.width: must be even: H.264 video (yuv420p) needs an even width and "
+            "height (got 641)");
+  EXPECT_EQ(error_of(kHead + "video: {height: 100}\n"), "bad.yaml:3:17: error: video.height: must be >= 120 (got 100)");
+  EXPECT_EQ(error_of(kHead + "video: {slowmo: 0}\n"), "bad.yaml:3:17: error: video.slowmo: must be in (0, 1000] (got 0)");
+  EXPECT_EQ(error_of(kHead + "video: {fps: 500}\n"), "bad.yaml:3:14: error: video.fps: must be in (0, 240] (got 500)");
+  EXPECT_EQ(error_of(kHead + "video: {window: [2, 7]}\n"),
+            "bad.yaml:3:17: error: video.window: needs 0 <= t0 < t1 <= duration = 6 s (got [2, 7])");
+  EXPECT_EQ(error_of(kHead + "video: {window: peak}\n"),
+            "bad.yaml:3:17: error: video.window: expected impact or a list [t0, t1] of two times in s");
+  EXPECT_EQ(error_of(kHead + "video: {camra: top}\n"),
+            "bad.yaml:3:9: error: video.camra: unknown key 'camra' (did you mean 'camera'?)");
+  EXPECT_EQ(error_of(kHead + "video: [{name: a}, {name: a}]\n"),
+            "bad.yaml:3:20: error: video[1].name: 'a' is the name of video[0] too: each video needs its own name "
+            "(its file NAME.mp4)");
+  EXPECT_EQ(error_of(kHead + "video: 3\n"), "bad.yaml:3:8: error: video: expected true or false (got 3)");
 }
 
 TEST(LoadScenarioErrors, WallPresetAndStiffnessAreExclusive) {

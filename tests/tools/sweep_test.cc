@@ -60,6 +60,19 @@ const std::string kCrash =
     "  wall.stiffness_N_per_mm: [10, 100, 500]\n"
     "  operator.F1_scale: [1, 15, 50]\n";
 
+TEST(ExpandSweep, AFirstVariantOnlyVideoIsRenderedForTheNominalVariantOnly) {
+  const std::vector<Scenario> variants = variants_of(
+      "name: s\nduration: 1\nvideo: [{name: all}, {name: nominal, variants: first}]\n"
+      "sweep: {seed: [5, 6, 7]}\n");
+  ASSERT_EQ(variants.size(), 3u);
+  ASSERT_EQ(variants[0].videos.size(), 2u);  // seed 5: every axis at its first value
+  EXPECT_EQ(variants[0].videos[1].name, "nominal");
+  for (std::size_t i = 1; i < 3; ++i) {
+    ASSERT_EQ(variants[i].videos.size(), 1u) << i;
+    EXPECT_EQ(variants[i].videos[0].name, "all");
+  }
+}
+
 TEST(ExpandSweep, WithoutASweepTheScenarioIsItsOnlyVariant) {
   const std::vector<Scenario> variants = variants_of("name: plain\nduration: 1\n");
   ASSERT_EQ(variants.size(), 1u);
