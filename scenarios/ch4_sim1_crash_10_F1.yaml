@@ -26,7 +26,11 @@ safety_zone: {ctrldir: [0, 0, 1]}
 sensors: {deadband_N: 0.05}
 operator:
   F1: [{t: 0.1, force: [0, 0, 1]}, {t: 9.5, force: [0, 0, 0]}]
-video: true
+# The overview of the whole run, and the impact close up: 10x slow motion along the wall's surface
+# over the peak F2 +- 0.1 s.
+video:
+  - {name: video}
+  - {name: impact, camera: wall_side, slowmo: 10, window: impact}
 expect:
   # Steady speed F1/d = 10 mm/s before the wall; a first-order approach does not overshoot (2 %).
   max_tcp_speed_mm_s: {min: 9.8, max: 10.2}

@@ -16,7 +16,11 @@ safety_zone: {ctrldir: [0, 0, 1]}
 sensors: {deadband_N: 0.05}
 operator:
   F1: [{t: 0.1, force: [0, 0, 50]}, {t: 9.5, force: [0, 0, 0]}]
-video: true
+# The overview of the whole run, and the impact close up: 10x slow motion along the wall's surface
+# over the peak F2 +- 0.1 s.
+video:
+  - {name: video}
+  - {name: impact, camera: wall_side, slowmo: 10, window: impact}
 expect:
   # Impact at dvmax = 100 mm/s (+10 % while the elastic arm rings after the command saturates).
   max_tcp_speed_mm_s: {min: 95, max: 110}

@@ -16,6 +16,11 @@ safety_zone: {ctrldir: [0, 0, 1]}
 sensors: {deadband_N: 0.05}
 operator:
   F1: [{t: 0.1, force: [0, 0, 1]}, {t: 9.5, force: [0, 0, 0]}]
+# As sims 1-3, for the nominal impact phase only (the sweep's first variant): the others differ
+# by where in a control sample the impact falls, which the figures and results.csv compare.
+video:
+  - {name: video, variants: first}
+  - {name: impact, camera: wall_side, slowmo: 10, window: impact, variants: first}
 expect:
   # Steady speed F1/d = 10 mm/s before the wall. No upper bound: the arm rebounds elastically from
   # a wall stiffer than itself (see ch4_sim5_crash_500_F15.yaml) and briefly moves faster.
