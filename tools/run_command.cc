@@ -15,7 +15,9 @@
 #include "tools/input_file.h"
 #include "tools/merge.h"
 #include "tools/output_folder.h"
+#include "tools/plot_command.h"
 #include "tools/preflight.h"
+#include "tools/report.h"
 #include "tools/results.h"
 #include "tools/sweep.h"
 
@@ -100,6 +102,9 @@ struct BatchCommandOptions {
   bool resume = false;
   BatchReview review;  // batch only
   bool list = false;   // batch only: print the variants, run nothing
+  std::string video_size;
+  std::string video_window;
+  bool report = false;
 };
 
 int run_scenarios(const BatchCommandOptions& o) {
@@ -114,6 +119,13 @@ int run_scenarios(const BatchCommandOptions& o) {
   }
   if (o.log_every < 1) {
     std::cerr << "error: --log-every must be >= 1\n";
+    return kExitBadInput;
+  }
+  BatchReview review = o.review;
+  std::string message;
+  if (!parse_size_and_window(o.video_size, "--video-size", o.video_window, "--video-window", &review.overrides,
+                             &message)) {
+    std::cerr << "error: " << message << '\n';
     return kExitBadInput;
   }
   bool had_bad_input = false;
@@ -133,15 +145,15 @@ int run_scenarios(const BatchCommandOptions& o) {
   options.output_dir = o.output_dir;
   options.run.keep_log = !o.no_log;
   options.run.log_every = o.log_every;
-  if (o.review.video || o.review.plots) {
+  if (review.video || review.plots) {
     try {
-      validate_batch_review(scenarios, *scenes, options.output_dir, o.review);
+      validate_batch_review(scenarios, *scenes, options.output_dir, review);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';
       return kExitBadInput;
     }
-    options.run_one = [&options, &o](const Scenario& scenario, const mjModel* model) {
-      return run_with_review(scenario, model, options.run, options.output_dir, o.review);
+    options.run_one = [&options, &review](const Scenario& scenario, const mjModel* model) {
+      return run_with_review(scenario, model, options.run, options.output_dir, review);
     };
   }
   try {
@@ -177,6 +189,10 @@ int run_scenarios(const BatchCommandOptions& o) {
   }
   std::cout << results_table(results);  // with each run's own failure, e.g. its write error
   if (!wrote_results) return kExitFailed;
+  if (o.report) {
+    const int report_exit = write_report(options.output_dir, std::cerr);
+    if (report_exit != kExitOk) return report_exit;
+  }
   if (had_bad_input) return kExitBadInput;
   const bool all_pass = std::all_of(results.begin(), results.end(),
                                     [](const RunResult& r) { return run_status(r) == "ok"; });
@@ -220,6 +236,13 @@ void add_batch_command(CLI::App& app, int* exit_code) {
                   "also draw DIR/NAME/main.png and control.png for each scenario (like ltsim plot)");
   batch->add_flag("--list,--dry-run", options->list,
                   "expand and check every variant (of the shard) and list them; run and write nothing");
+  batch->add_option("--video-camera", options->review.overrides.camera, "every video from this camera of the scene");
+  batch->add_option("--video-size", options->video_size, "every video's frame size, WIDTHxHEIGHT");
+  batch->add_option("--video-fps", options->review.overrides.fps, "every video's frames per second");
+  batch->add_option("--video-slowmo", options->review.overrides.slowmo, "every video this many times slower");
+  batch->add_option("--video-window", options->video_window,
+                    "every video over T0,T1 (s), or impact: peak F2 +- 0.1 s");
+  batch->add_flag("--report", options->report, "also write DIR/index.html (like ltsim report DIR)");
   batch->callback([options, exit_code]() { *exit_code = run_scenarios(*options); });
 }
 

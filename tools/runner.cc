@@ -308,7 +308,7 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
       fail(std::move(problem));
       break;
     }
-    if (k == samples) break;
+    if (k == samples || t_s >= options.stop_after_s) break;
     if (cell.step_to_next_sample() != sim::WorldStepResult::kOk) {
       fail(cell.failure_reason());
       break;

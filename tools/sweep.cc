@@ -160,6 +160,12 @@ bool load_variant(const Scenario& scenario, const std::vector<std::size_t>& digi
   variant.value->sweep_point = std::move(point);
   variant.value->variant_index = index;
   variant.value->variant_count = count;
+  // The first variant takes every axis's first value: the file's nominal case.
+  std::vector<VideoSpec>& videos = variant.value->videos;
+  if (index > 0) {
+    videos.erase(std::remove_if(videos.begin(), videos.end(), [](const VideoSpec& v) { return v.first_variant_only; }),
+                 videos.end());
+  }
   variants->push_back(std::move(*variant.value));
   return true;
 }
