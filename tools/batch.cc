@@ -63,7 +63,7 @@ class Progress {
     } else {
       char line[256];
       std::snprintf(line, sizeof(line), "[%zu/%zu] %s %s (%.1f s)\n", done_, total_, result.name.c_str(),
-                    run_status(result).c_str(), result.figures.count("wall_s") ? result.figures.at("wall_s") : 0.0);
+                    run_status(result).c_str(), result.wall_s);
       out_ << line << std::flush;
     }
   }
@@ -212,7 +212,7 @@ std::string results_table(const std::vector<RunResult>& results) {
     std::snprintf(line, sizeof(line), "%-44s%s %-13s %10.2f %10.2f %9.3f %7.0f %9.3f %8.2f\n",
                   without_swept_values(r.name, r.sweep_point).c_str(), swept.cells(r.sweep_point).c_str(),
                   run_status(r).c_str(), figure("peak_F2_N"), figure("final_F2_N"), figure("max_penetration_mm"),
-                  figure("contact_losses"), figure("max_zone_excess_mm"), figure("wall_s"));
+                  figure("contact_losses"), figure("max_zone_excess_mm"), r.wall_s);
     out += line;
     if (r.failed) out += "    failed: " + r.failure_reason + "\n";
     for (const ExpectResult& e : r.expectations) {

@@ -9,6 +9,7 @@
 
 #include "sim/png_writer.h"
 #include "tools/commands.h"
+#include "tools/input_file.h"
 #include "tools/results.h"
 #include "tools/yaml_errors.h"
 
@@ -140,7 +141,7 @@ std::optional<TimeWindow> parse_time_window(const std::string& text, std::string
 }
 
 SummaryBounds read_summary_bounds(const std::string& summary_path) {
-  const YAML::Node root = load_yaml_file(summary_path);
+  const YAML::Node root = parse_one_yaml_document(read_input_file(summary_path, kMaxYamlFileBytes), summary_path);
   SummaryBounds bounds;
   if (!root.IsMap()) throw InputErrorException(error_at(summary_path, root, "", "expected a JSON object"));
   const YAML::Node t_peak = root["t_peak_s"];

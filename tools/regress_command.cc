@@ -38,8 +38,7 @@ std::vector<JunitCase> junit_cases(const std::vector<BaselineFile>& files, const
     JunitCase c;
     c.suite = files[runs[i].file_index].path;
     c.name = results[i].name;
-    const auto wall = results[i].figures.find("wall_s");
-    c.time_s = wall == results[i].figures.end() ? 0.0 : wall->second;
+    c.time_s = results[i].wall_s;
     if (results[i].failed) c.error = "run failed: " + results[i].failure_reason;
     c.figures = per_run[i];
     cases.push_back(std::move(c));

@@ -3,16 +3,15 @@
 #include "tools/report.h"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include "sim/xml_text.h"
 #include "tools/commands.h"
 #include "tools/csv_table.h"
+#include "tools/input_file.h"
 #include "tools/plot_command.h"
 #include "tools/results.h"
 #include "tools/yaml_errors.h"
@@ -22,14 +21,6 @@ namespace ltsim::tools {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text_file(const fs::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw std::invalid_argument(path.string() + ": cannot read");
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
 
 // Failed runs first, then failed bounds, then the rest, each in the file's order.
 int status_rank(const std::string& status) {
@@ -189,59 +180,13 @@ std::string page_html(const fs::path& dir, const std::vector<std::string>& heade
 
 }  // namespace
 
-std::vector<std::vector<std::string>> parse_csv_records(const std::string& text) {
-  std::vector<std::vector<std::string>> records;
-  std::vector<std::string> record;
-  std::string field;
-  bool quoted = false;
-  bool any = false;  // the record has a field or a separator
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-      any = true;
-    } else if (c == ',') {
-      record.push_back(field);
-      field.clear();
-      any = true;
-    } else if (c == '\n' || c == '\r') {
-      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      if (any || !field.empty()) {
-        record.push_back(field);
-        records.push_back(record);
-      }
-      record.clear();
-      field.clear();
-      any = false;
-    } else {
-      field += c;
-    }
-  }
-  if (quoted) throw std::invalid_argument("a quoted field is not closed");
-  if (any || !field.empty()) {
-    record.push_back(field);
-    records.push_back(record);
-  }
-  return records;
-}
-
 int write_report(const fs::path& dir, std::ostream& errors) {
   std::vector<std::string> header;
   std::vector<RunPage> runs;
   const fs::path results = dir / "results.csv";
   try {
-    const std::vector<std::vector<std::string>> records = parse_csv_records(read_text_file(results));
-    if (records.empty()) throw std::invalid_argument(results.string() + ": empty, expected a header row");
-    header = records.front();
+    const CsvText table = parse_csv_text(read_input_file(results.string(), kMaxCsvFileBytes), results.string());
+    header = table.names;
     const auto index_of = [&header, &results](const std::string& column) {
       const auto found = std::find(header.begin(), header.end(), column);
       if (found == header.end()) throw std::invalid_argument(results.string() + ":1:1: no column '" + column + "'");
@@ -249,19 +194,14 @@ int write_report(const fs::path& dir, std::ostream& errors) {
     };
     const std::size_t name_column = index_of("name");
     const std::size_t status_column = index_of("status");
-    for (std::size_t r = 1; r < records.size(); ++r) {
+    for (const CsvRow& row : table.rows) {
       RunPage run;
-      run.cells = records[r];
-      if (run.cells.size() <= std::max(name_column, status_column)) {
-        throw std::invalid_argument(results.string() + ":" + std::to_string(r + 1) + ":1: " +
-                                    std::to_string(run.cells.size()) + " fields, the header has " +
-                                    std::to_string(header.size()));
-      }
+      for (const CsvField& field : row.fields) run.cells.push_back(field.text);
       run.name = run.cells[name_column];
       run.status = run.cells[status_column];
       const fs::path folder = dir / run.name;
       const fs::path summary_path = folder / "summary.json";
-      run.summary = load_yaml_file(summary_path.string());
+      run.summary = parse_one_yaml_document(read_input_file(summary_path.string(), kMaxYamlFileBytes), summary_path.string());
       const YAML::Node expect = run.summary["expect"];
       if (expect.IsDefined() && expect.IsSequence()) {
         for (const auto& bound : expect) {
@@ -300,7 +240,7 @@ int write_report(const fs::path& dir, std::ostream& errors) {
     write_file_atomically(dir / "index.html", page_html(dir, header, sorted));
   } catch (const std::exception& e) {
     errors << "error: " << e.what() << '\n';
-    return kExitBadInput;
+    return kExitFailed;
   }
   return kExitOk;
 }

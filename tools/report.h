@@ -13,12 +13,9 @@
 
 namespace ltsim::tools {
 
-// The fields of one RFC 4180 CSV record per line of text ("" doubles a quote inside quotes; a
-// quoted field may hold commas and line ends). std::invalid_argument for an unterminated quote.
-std::vector<std::vector<std::string>> parse_csv_records(const std::string& text);
-
 // Writes DIR/index.html atomically; problems go to `errors`. Returns the exit code: 2 when
-// DIR/results.csv or a summary.json is missing or unreadable (nothing written then).
+// DIR/results.csv or a summary.json is missing or unreadable (nothing written then), 1 when
+// index.html cannot be written.
 int write_report(const std::filesystem::path& dir, std::ostream& errors);
 
 }  // namespace ltsim::tools

@@ -95,7 +95,16 @@ ResolvedConfiguration resolved_configuration(const Scenario& s) {
   add("expect", array(s.expect, [](const ExpectBound& b) {
         return "{\"figure\":" + json_string(b.figure) + ",\"min\":" + exact(b.min) + ",\"max\":" + exact(b.max) + "}";
       }));
-  add("video", boolean(s.video));
+  add("video", array(s.videos, [](const VideoSpec& v) {
+        const std::string window = !v.window ? "null"
+                                   : v.window->impact
+                                       ? "\"impact\""
+                                       : "[" + exact(v.window->span_s[0]) + "," + exact(v.window->span_s[1]) + "]";
+        return "{\"name\":" + json_string(v.name) + ",\"camera\":" + json_string(v.camera) +
+               ",\"width\":" + std::to_string(v.width) + ",\"height\":" + std::to_string(v.height) +
+               ",\"fps\":" + exact(v.fps) + ",\"slowmo\":" + exact(v.slowmo) + ",\"window\":" + window +
+               ",\"variants\":" + json_string(v.first_variant_only ? "first" : "all") + "}";
+      }));
   return c;
 }
 

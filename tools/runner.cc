@@ -317,7 +317,8 @@ RunResult run_scenario(const Scenario& scenario, const mjModel* model, const Run
 
   if (physics_world) result.mujoco_warnings = physics_world->mujoco_warnings();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.figures = summary.figures(simulated_s, wall_s);
+  result.figures = summary.figures(simulated_s);
+  result.wall_s = wall_s;
   for (const ExpectBound& bound : scenario.expect) {
     const double value = result.figures.at(bound.figure);
     result.expectations.push_back({bound, value, !result.failed && bound.holds(value)});

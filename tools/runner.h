@@ -50,6 +50,9 @@ struct RunResult {
   bool failed = false;  // the run went wrong (NaN, solver blow-up): no figures are results
   std::string failure_reason;
   std::map<std::string, double> figures;  // summary_figure_names()
+  // Wall-clock time the run took: printed, never written, so that results.csv and summary.json
+  // are the same on any machine, with any -j, resumed or not.
+  double wall_s = 0.0;
   std::vector<ExpectResult> expectations;
   std::vector<std::vector<double>> log;  // rows of log_columns()
   std::vector<std::string> mujoco_warnings;  // sim::World::mujoco_warnings at the end of the run

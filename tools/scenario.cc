@@ -34,8 +34,6 @@ const std::vector<SummaryFigure>& summary_figures() {
       {"max_beta", "largest beta component over the run"},
       {"final_speed_mm_s", "TCP speed at the end of the run"},
       {"sim_s", "simulated time"},
-      {"wall_s", "wall-clock time the run took"},
-      {"realtime_factor", "sim_s / wall_s"},
   };
   return kFigures;
 }

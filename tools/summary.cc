@@ -69,7 +69,7 @@ void SummaryAccumulator::add(double t_s, const Eigen::Vector3d& F2_N, const sim:
   max_F2_holding_N_ = std::max(max_F2_holding_N_.value_or(F2), F2);
 }
 
-std::map<std::string, double> SummaryAccumulator::figures(double sim_s, double wall_s) const {
+std::map<std::string, double> SummaryAccumulator::figures(double sim_s) const {
   std::optional<double> hold_start_s, hold_end_s;
   if (first_contact_s_) {
     hold_start_s = *first_contact_s_ + kHoldSettle_s;
@@ -94,9 +94,7 @@ std::map<std::string, double> SummaryAccumulator::figures(double sim_s, double w
       {"final_beta", final_beta_},
       {"max_beta", max_beta_},
       {"final_speed_mm_s", final_speed_mm_s_},
-      {"sim_s", sim_s},
-      {"wall_s", wall_s},
-      {"realtime_factor", wall_s > 0 ? sim_s / wall_s : 0.0}};
+      {"sim_s", sim_s}};
   check_every_figure(figures);
   return figures;
 }

@@ -46,7 +46,7 @@ class SummaryAccumulator {
   // figure added to the list cannot be forgotten here). sim_s is the last sample's time, the end
   // of the run. A figure that has no value (a time of contact in a run without one, an extreme
   // over an empty window) is NaN: results.cc writes it null and no expect bound holds on it.
-  std::map<std::string, double> figures(double sim_s, double wall_s) const;
+  std::map<std::string, double> figures(double sim_s) const;
 
  private:
   ScaledForceProfile operator_F1_;

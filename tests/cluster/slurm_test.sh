@@ -153,23 +153,13 @@ unset LTSIM_SLURM_TEST
 rc=$?
 [ "$rc" -eq 1 ] || fail "ltsim batch -j 2 exited $rc, expected 1"
 
-# The same table but for the wall-clock columns, wall_s and realtime_factor (every other column is
-# a function of the scenario), and the row order: the merge lists shard 1's rows first.
-comparable() {
-  awk -F, -v OFS=, '
-    NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s" || $i == "realtime_factor") drop[i] = 1 }
-    { line = ""; for (i = 1; i <= NF; i++) if (!(i in drop)) line = line (line == "" ? "" : ",") $i
-      print (NR == 1 ? "0 " : "1 ") line }' "$1" | LC_ALL=C sort
-}
-comparable "$OUT/results.csv" >"$tmp/merged.cmp"
-comparable "$tmp/reference/results.csv" >"$tmp/reference.cmp"
-[ "$(grep -c '^1 ' "$tmp/merged.cmp")" -eq 12 ] || fail "the merged table does not have the sweep's 12 rows"
-grep -q 'wall_s' "$tmp/merged.cmp" && fail "wall_s was not dropped"
-cmp "$tmp/merged.cmp" "$tmp/reference.cmp" || {
-  diff "$tmp/merged.cmp" "$tmp/reference.cmp" >&2
+# Byte for byte: results.csv has no wall-clock column, and ltsim merge puts the rows in sweep order.
+[ "$(($(wc -l <"$OUT/results.csv") - 1))" -eq 12 ] || fail "the merged table does not have the sweep's 12 rows"
+cmp "$OUT/results.csv" "$tmp/reference/results.csv" || {
+  diff "$OUT/results.csv" "$tmp/reference/results.csv" >&2
   fail "the merged shards differ from ltsim batch -j 2"
 }
-[ "$(grep -c ',expect_failed,' "$tmp/merged.cmp")" -eq 1 ] || fail "expected exactly one expect_failed row"
+[ "$(grep -c ',expect_failed,' "$OUT/results.csv")" -eq 1 ] || fail "expected exactly one expect_failed row"
 
 # A shard without results.csv: the merge refuses (exit 2) and names it.
 mv "$OUT/shard-3/results.csv" "$tmp/shard-3.csv"

@@ -55,7 +55,7 @@ RunResult run_result(const std::string& name, std::map<std::string, double> valu
   RunResult result;
   result.name = name;
   result.figures = std::move(values);
-  result.figures["wall_s"] = 0.25;
+  result.wall_s = 0.25;
   return result;
 }
 

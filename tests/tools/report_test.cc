@@ -14,6 +14,7 @@
 
 #include "tests/support/ffmpeg_image.h"
 #include "tests/tools/ltsim_process.h"
+#include "tools/csv_table.h"
 #include "tests/tools/video_tools.h"
 
 namespace ltsim::tools {
@@ -109,7 +110,7 @@ TEST_F(Report, BrowserDomHasOneRowPerRunFailedFirst) {
   // Every column of results.csv is a header, in its order; the failed bound's cell is marked.
   const std::string csv = read_text(path("out") / "results.csv");
   const std::string head = dom_->substr(dom_->find("<thead>"), dom_->find("</thead>") - dom_->find("<thead>"));
-  EXPECT_EQ(attributes(head, R"(<th>([^<]*)</th>)"), parse_csv_records(csv).front());
+  EXPECT_EQ(attributes(head, R"(<th>([^<]*)</th>)"), parse_csv_text(csv, "results.csv").names);
   EXPECT_NE(body.find("class=\"num bad\""), std::string::npos) << body;
   EXPECT_NE(dom_->find("peak_F2_N = "), std::string::npos);
 }
@@ -153,16 +154,8 @@ TEST_F(Report, MissingResultsExitsTwoAndWritesNothing) {
   fs::create_directories(path("empty"));
   const auto result = run_ltsim("report " + shell_quoted(path("empty")));
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("results.csv: cannot read"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("results.csv: error: cannot open file"), std::string::npos) << result.output;
   EXPECT_FALSE(fs::exists(path("empty") / "index.html"));
-}
-
-TEST(CsvRecords, QuotedFieldsHoldCommasQuotesAndLineEnds) {
-  const auto records = parse_csv_records("name,reason\r\na,\"x, \"\"y\"\"\nz\"\n\nb,\n");
-  ASSERT_EQ(records.size(), 3u);
-  EXPECT_EQ(records[1], (std::vector<std::string>{"a", "x, \"y\"\nz"}));
-  EXPECT_EQ(records[2], (std::vector<std::string>{"b", ""}));
-  EXPECT_THROW(parse_csv_records("a,\"open\n"), std::invalid_argument);
 }
 
 }  // namespace

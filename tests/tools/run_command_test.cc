@@ -172,26 +172,6 @@ TEST(BatchCommand, ResultsDoNotDependOnTheNumberOfWorkers) {
   }
 }
 
-// results.csv with the columns that measure the machine (wall_s, realtime_factor) emptied: the
-// rest of a run's row does not depend on when or where it ran.
-std::string without_timing(const std::string& csv) {
-  std::stringstream lines(csv);
-  std::string line, out;
-  std::vector<bool> timing;  // by column, from the header
-  for (bool header = true; std::getline(lines, line); header = false) {
-    std::vector<std::string> fields;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) fields.push_back(cell);
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (header) timing.push_back(fields[i] == "wall_s" || fields[i] == "realtime_factor");
-      out += (i ? "," : "") + (!header && timing.at(i) ? std::string("-") : fields[i]);
-    }
-    out += "\n";
-  }
-  return out;
-}
-
 class ShardedSweep : public ::testing::Test {
  protected:
   ShardedSweep() : folder_("shard") {
@@ -233,7 +213,7 @@ TEST_F(ShardedSweep, ResultsHaveTheSweptKeysAsColumnsAndMergeChecksTheShards) {
   // In any order, the shards give the unsharded table.
   auto merged = run_ltsim("merge " + csv("k3") + " " + csv("k1") + " " + csv("k2") + " -o " + out("all.csv"));
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
-  EXPECT_EQ(without_timing(read_text(out("all.csv"))), without_timing(table));
+  EXPECT_EQ(read_text(out("all.csv")), table);  // byte for byte: no wall-clock column
 
   // Two of three: refused, naming what shard 3 held; nothing written.
   merged = run_ltsim("merge " + csv("k1") + " " + csv("k2") + " -o " + out("partial.csv"));
@@ -313,24 +293,6 @@ TEST(Provenance, SummarySaysWhatMadeItAndVersionAgrees) {
   }
 }
 
-// results.csv without the columns that time the run on this machine (wall_s, realtime_factor),
-// the only ones two runs of the same scenarios may differ in.
-std::string without_timing_columns(const std::string& table) {
-  std::istringstream in(table);
-  std::vector<std::string> names;  // from the header, the first line
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream fields(line);
-    std::size_t i = 0;
-    for (std::string field; std::getline(fields, field, ','); ++i) {
-      if (names.size() <= i) names.push_back(field);
-      if (names[i] != "wall_s" && names[i] != "realtime_factor") out += field + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
-
 TEST(ResumeOption, FinishesAPartialBatchAndGivesTheResultsOfAFullRun) {
   TemporaryFolder folder("resume");
   write_text(folder.path() / "s.yaml", crash_yaml("s", "sweep: {operator.F1_scale: [0.5, 1, 1.5], seed: [1, 2]}\n"));
@@ -349,7 +311,7 @@ TEST(ResumeOption, FinishesAPartialBatchAndGivesTheResultsOfAFullRun) {
   const std::string full_table = read_text(folder.path() / "full" / "results.csv");
   const std::string resumed_table = read_text(folder.path() / "partial" / "results.csv");
   EXPECT_EQ(std::count(full_table.begin(), full_table.end(), '\n'), 1 + 6) << full_table;
-  EXPECT_EQ(without_timing_columns(resumed_table), without_timing_columns(full_table));
+  EXPECT_EQ(resumed_table, full_table);  // byte for byte: no wall-clock column
   for (const auto& entry : std::filesystem::directory_iterator(folder.path() / "full")) {
     if (!entry.is_directory()) continue;
     const std::string name = entry.path().filename().string();

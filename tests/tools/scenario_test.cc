@@ -170,7 +170,7 @@ TEST(ExpectBound, BoundsAreInclusiveAndNaNNeverHolds) {
   const ExpectBound max_only{"peak_F2_N", std::nullopt, 900.0};
   EXPECT_TRUE(max_only.holds(-1e9));
   EXPECT_FALSE(max_only.holds(900.5));
-  const ExpectBound min_only{"realtime_factor", 1.0, std::nullopt};
+  const ExpectBound min_only{"hold_s", 1.0, std::nullopt};
   EXPECT_TRUE(min_only.holds(1e9));
   EXPECT_FALSE(min_only.holds(0.5));
 }
@@ -182,7 +182,7 @@ TEST(SummaryFigures, AreTheIssuesListEachWithAMeaning) {
       "hold_s",             "contact_losses_settling", "contact_losses_holding",
       "min_F2_holding_N",   "max_F2_holding_N",   "max_tcp_speed_mm_s", "max_zone_excess_mm",
       "final_beta",         "max_beta",           "final_speed_mm_s",
-      "sim_s",              "wall_s",             "realtime_factor"};
+      "sim_s"};
   EXPECT_EQ(summary_figure_names(), expected);
   for (const SummaryFigure& figure : summary_figures()) EXPECT_NE(std::string(figure.meaning), "");
 }

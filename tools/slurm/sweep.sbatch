@@ -30,8 +30,8 @@ fi
 read -r -a sweep <<<"$SWEEP"
 read -r -a extra <<<"${LTSIM_BATCH_ARGS---no-log}"
 args=(--shard "$SLURM_ARRAY_TASK_ID/$shards" -j "${SLURM_CPUS_PER_TASK:-1}" -o "$OUT/shard-$SLURM_ARRAY_TASK_ID")
-# A resubmitted task keeps the runs it finished, with an ltsim that has --resume.
-if grep -q -- '--resume' <<<"$("$ltsim" batch --help)"; then args+=(--resume); fi
+# A resubmitted task keeps the runs it finished.
+args+=(--resume)
 status=0
 "$ltsim" batch "${sweep[@]}" "${args[@]}" "${extra[@]}" || status=$?
 # 1: the shard ran to the end but some runs failed or missed an expect bound. Its results.csv says
