@@ -6,17 +6,23 @@
 # a function a reader has come to call: add the file that defines it.
 add_library(ltsim_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/tools/csv_table.cc
+  ${PROJECT_SOURCE_DIR}/tools/input_file.cc
+  ${PROJECT_SOURCE_DIR}/tools/json_text.cc
   ${PROJECT_SOURCE_DIR}/tools/regress.cc
   ${PROJECT_SOURCE_DIR}/tools/replay.cc
   ${PROJECT_SOURCE_DIR}/tools/scenario.cc
   ${PROJECT_SOURCE_DIR}/tools/scenario_loader.cc
+  ${PROJECT_SOURCE_DIR}/tools/sha256.cc
   ${PROJECT_SOURCE_DIR}/tools/sweep.cc
   ${PROJECT_SOURCE_DIR}/tools/yaml_errors.cc
   ${PROJECT_SOURCE_DIR}/sim/atomic_file.cc
-  ${PROJECT_SOURCE_DIR}/sim/robot_model.cc)
+  ${PROJECT_SOURCE_DIR}/sim/data_dirs.cc
+  ${PROJECT_SOURCE_DIR}/sim/mujoco_messages.cc
+  ${PROJECT_SOURCE_DIR}/sim/robot_model.cc
+  ${PROJECT_SOURCE_DIR}/sim/xml_text.cc)
 target_include_directories(ltsim_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ltsim_fuzz_readers PUBLIC ltsim_controller mujoco::mujoco yaml-cpp CLI11::CLI11)
-target_compile_definitions(ltsim_fuzz_readers PRIVATE LTSIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_compile_definitions(ltsim_fuzz_readers PRIVATE LTSIM_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
 
 file(GLOB LTSIM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)
 add_custom_target(fuzz)
