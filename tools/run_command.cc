@@ -136,6 +136,7 @@ int run_scenarios(const BatchCommandOptions& o) {
   const std::optional<std::map<std::string, sim::ModelPtr>> scenes = load_scenes_reporting(scenarios, std::cerr);
   if (!scenes) return kExitBadInput;
   scenarios = preflight_passed(scenarios, *scenes, std::cerr, &had_bad_input);
+  if (had_bad_input && scenarios.empty()) return kExitBadInput;  // as above: nothing to run
   if (o.list) {
     std::cout << variants_table(scenarios);
     return had_bad_input ? kExitBadInput : kExitOk;

@@ -118,12 +118,16 @@ TEST(OutputFolderOfRun, BadInputTouchesNoExistingFile) {
   const std::string table = read_text(folder.path() / "out" / "results.csv");
   const std::string summary = read_text(folder.path() / "out" / "short" / "summary.json");
   const auto written = fs::last_write_time(folder.path() / "out" / "results.csv");
-  write_text(folder.path() / "bad.yaml", "name: short\nduration: -1\n");
-  const auto result = run_ltsim("run " + (folder.path() / "bad.yaml").string() + " -o " + out);
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(read_text(folder.path() / "out" / "results.csv"), table);
-  EXPECT_EQ(fs::last_write_time(folder.path() / "out" / "results.csv"), written);
-  EXPECT_EQ(read_text(folder.path() / "out" / "short" / "summary.json"), summary);
+  // Refused by the loader, and refused by the pre-flight (joint 2 beyond its range).
+  for (const std::string bad : {std::string("name: short\nduration: -1\n"),
+                                std::string(kScenario) + "robot: {q0_deg: [0, 200, 10, 0, 60, 0]}\n"}) {
+    write_text(folder.path() / "bad.yaml", bad);
+    const auto result = run_ltsim("run " + (folder.path() / "bad.yaml").string() + " -o " + out);
+    EXPECT_EQ(result.exit_code, 2) << bad << result.output;
+    EXPECT_EQ(read_text(folder.path() / "out" / "results.csv"), table) << bad;
+    EXPECT_EQ(fs::last_write_time(folder.path() / "out" / "results.csv"), written) << bad;
+    EXPECT_EQ(read_text(folder.path() / "out" / "short" / "summary.json"), summary) << bad;
+  }
 }
 
 TEST(OutputFolderOfRun, AnUnusableFolderIsRefusedBeforeAnythingRuns) {
