@@ -453,7 +453,9 @@ TEST_F(Irb140SceneTest, VelocityStepIsTrackedWithTheDesignedTimeConstant) {
   for (int joint = 0; joint < kJointCount; ++joint) {
     reset_to_home();
     const double tau_servo_s = motor_inertia_link_free(joint) / kv_N_m_s(joint);
-    if (flex_dof_[joint] < 0) EXPECT_NEAR(tau_servo_s, kServoTimeConstant_s, 0.01 * kServoTimeConstant_s);
+    if (flex_dof_[joint] < 0) {
+      EXPECT_NEAR(tau_servo_s, kServoTimeConstant_s, 0.01 * kServoTimeConstant_s);
+    }
     const double tau_expected_s = dt / std::log(1.0 + dt / tau_servo_s);
     data_->ctrl[joint] = step_rad_s;
     double error_previous = 1.0;

@@ -119,7 +119,7 @@ TEST(OutputFolderOfRun, BadInputTouchesNoExistingFile) {
   const std::string summary = read_text(folder.path() / "out" / "short" / "summary.json");
   const auto written = fs::last_write_time(folder.path() / "out" / "results.csv");
   // Refused by the loader, and refused by the pre-flight (joint 2 beyond its range).
-  for (const std::string bad : {std::string("name: short\nduration: -1\n"),
+  for (const std::string& bad : {std::string("name: short\nduration: -1\n"),
                                 std::string(kScenario) + "robot: {q0_deg: [0, 200, 10, 0, 60, 0]}\n"}) {
     write_text(folder.path() / "bad.yaml", bad);
     const auto result = run_ltsim("run " + (folder.path() / "bad.yaml").string() + " -o " + out);
