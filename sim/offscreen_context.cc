@@ -47,9 +47,7 @@ void check_settings(const mjModel* model, int width, int height, int font_scale,
 }  // namespace
 
 int font_scale_for_height(int height_px) {
-  if (height_px < 700) return mjFONTSCALE_100;
-  if (height_px < 1400) return mjFONTSCALE_150;
-  return mjFONTSCALE_200;
+  return height_px < 1000 ? mjFONTSCALE_100 : mjFONTSCALE_200;
 }
 
 OffscreenContext::OffscreenContext(const mjModel* model, int width, int height, int font_scale,

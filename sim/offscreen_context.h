@@ -15,8 +15,9 @@
 
 namespace ltsim::sim {
 
-// The font scale that keeps text legible on an image of this height: 100 below 700 px, 150
-// below 1400 px, 200 above.
+// The font scale that keeps text legible on an image of this height: 100 below 1000 px (720p
+// video), 200 from there. Never 150: MuJoCo 2.2.2's font at that scale draws '.' with a tail, so
+// 0.392 reads as 0,392.
 int font_scale_for_height(int height_px);
 
 class OffscreenContext {

@@ -85,7 +85,8 @@ TEST(OffscreenContextTest, TwoContextsKeepTheirOwnPixels) {
 
 TEST(OffscreenContextTest, FontScaleGrowsWithImageHeight) {
   EXPECT_EQ(font_scale_for_height(480), mjFONTSCALE_100);
-  EXPECT_EQ(font_scale_for_height(720), mjFONTSCALE_150);
+  EXPECT_EQ(font_scale_for_height(720), mjFONTSCALE_100);
+  EXPECT_EQ(font_scale_for_height(1080), mjFONTSCALE_200);
   EXPECT_EQ(font_scale_for_height(2160), mjFONTSCALE_200);
 }
 
