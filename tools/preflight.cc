@@ -1,22 +1,16 @@
 #include "tools/preflight.h"
 
-#include <cstdio>
 #include <exception>
 #include <memory>
 
 #include "sim/robot_model.h"
 #include "sim/units.h"
+#include "tools/number_text.h"
 #include "tools/runner.h"
 #include "tools/scenario_loader.h"
 
 namespace ltsim::tools {
 namespace {
-
-std::string format_g(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
 
 // An error at `keys` (a path of mapping keys, then an optional list index) in the scenario's file.
 InputError error_at_key(const Scenario& scenario, const std::vector<std::string>& keys, int index,
@@ -54,8 +48,8 @@ std::vector<InputError> preflight_errors(const Scenario& scenario, const mjModel
     const double q_deg = scenario.robot.q0_deg[j];
     if (q_deg >= low_deg - kJointRangeTolerance_deg && q_deg <= high_deg + kJointRangeTolerance_deg) continue;
     errors.push_back(error_at_key(scenario, {"robot", "q0_deg"}, j, "robot.q0_deg[" + std::to_string(j) + "]",
-                                  "joint " + std::to_string(j + 1) + " starts at " + format_g(q_deg) +
-                                      " deg, outside its range [" + format_g(low_deg) + ", " + format_g(high_deg) +
+                                  "joint " + std::to_string(j + 1) + " starts at " + format_g(q_deg, 6) +
+                                      " deg, outside its range [" + format_g(low_deg, 6) + ", " + format_g(high_deg, 6) +
                                       "] deg in " + scenario.robot.scene_path));
   }
   // The wall is placed from the start pose, so only a reachable one says where the tool starts.
@@ -70,8 +64,8 @@ std::vector<InputError> preflight_errors(const Scenario& scenario, const mjModel
   if (penetration_mm > kMaxStartPenetration_mm) {
     errors.push_back(error_at_key(
         scenario, {"wall", "distance_mm"}, -1, "wall.distance_mm",
-        "the tool starts " + format_g(penetration_mm) + " mm inside the wall (at most " +
-            format_g(kMaxStartPenetration_mm) +
+        "the tool starts " + format_g(penetration_mm, 6) + " mm inside the wall (at most " +
+            format_g(kMaxStartPenetration_mm, 6) +
             " mm: the wall may touch the tool at t = 0, not hold it inside); move it farther "
             "(distance_mm) or change wall.direction"));
   }

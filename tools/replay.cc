@@ -15,6 +15,7 @@
 #include "tools/commands.h"
 #include "tools/csv_table.h"
 #include "tools/input_file.h"
+#include "tools/number_text.h"
 #include "tools/results.h"
 
 namespace ltsim::tools {
@@ -40,12 +41,6 @@ bool parse_number(std::string_view text, double* value) {
   if (error == std::errc::result_out_of_range)
     *value = std::strtod(std::string(text).c_str(), nullptr);
   return error == std::errc() || error == std::errc::result_out_of_range;
-}
-
-std::string format_g(double value, int digits) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*g", digits, value);
-  return text;
 }
 
 template <class Params>

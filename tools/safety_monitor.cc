@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sim/units.h"
+#include "tools/number_text.h"
 
 namespace ltsim::tools {
 namespace {
@@ -13,12 +14,6 @@ std::string at_time(const std::string& what, double t_s) {
   char text[64];
   std::snprintf(text, sizeof text, " at t = %.4f s", t_s);
   return what + text;
-}
-
-std::string format_g(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
 }
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
@@ -77,9 +72,9 @@ std::string SafetyMonitor::check_state(double t_s, const sim::WorldState& state,
     if (below || q_ref > settings_.joint_high_rad[j] + margin_rad) {
       return at_time("joint " + std::to_string(j + 1) + " is at its " + (below ? "lower" : "upper") +
                          " limit (" + format_g(sim::deg_from_rad(below ? settings_.joint_low_rad[j]
-                                                                       : settings_.joint_high_rad[j])) +
+                                                                       : settings_.joint_high_rad[j]), 4) +
                          " deg) and commanded further into it (reference " +
-                         format_g(sim::deg_from_rad(q_ref)) + " deg)",
+                         format_g(sim::deg_from_rad(q_ref), 4) + " deg)",
                      t_s);
     }
   }
@@ -88,16 +83,16 @@ std::string SafetyMonitor::check_state(double t_s, const sim::WorldState& state,
       2.0 * command_mm_s + kSpeedMargin_mm_s + settings_.rebound_mm_s_per_N * window_max(force_magnitudes_N_);
   const double speed_mm_s = state.tcp_velocity_world_mm_s.norm();
   if (speed_mm_s > explained_mm_s) {
-    return at_time("TCP speed " + format_g(speed_mm_s) + " mm/s is more than the command explains (" +
-                       format_g(explained_mm_s) + " mm/s: twice the commanded " + format_g(command_mm_s) +
+    return at_time("TCP speed " + format_g(speed_mm_s, 4) + " mm/s is more than the command explains (" +
+                       format_g(explained_mm_s, 4) + " mm/s: twice the commanded " + format_g(command_mm_s, 4) +
                        " mm/s + margin + the elastic rebound allowance)",
                    t_s);
   }
   const double allowed_mm =
       kZoneOvershoot_mm + (settings_.delay_samples + 1) * settings_.Ts_s * command_mm_s;
   if (zone_excess_mm > allowed_mm) {
-    return at_time("TCP " + format_g(zone_excess_mm) + " mm outside the safety zone (its overshoot may be " +
-                       format_g(allowed_mm) + " mm)",
+    return at_time("TCP " + format_g(zone_excess_mm, 4) + " mm outside the safety zone (its overshoot may be " +
+                       format_g(allowed_mm, 4) + " mm)",
                    t_s);
   }
   return "";
