@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "sim/mujoco_messages.h"
+#include "sim/sensorless_step.h"
 #include "sim/units.h"
 
 namespace ltsim::sim {
@@ -255,14 +256,16 @@ WorldStepResult World::step_to_next_sample() {
     // MuJoCo resets the state (and its time) when it detects a blow-up, so keep the time here.
     const double t_before_s = data_->time;
     // The last forward pass (end of the previous sample, reset or place_wall) already did this
-    // state's position and velocity stages and only the controls changed since: mj_step2 does
-    // the rest of mj_step, with the same result and an eighth less work per sample. With a hand,
-    // mj_step1 does those stages first on later steps, so that its force sees this state.
+    // state's position and velocity stages and only the controls changed since: step 2 does the
+    // rest, an eighth less work per sample. With a hand, step 1 does those stages first on later
+    // steps, so that its force sees this state. No sensors until the closing mj_forward.
     if (hand_) {
-      if (step > 0 && !call_mujoco(mj_step1, t_before_s)) return WorldStepResult::kFailed;
+      if (step > 0 && !call_mujoco(step1_without_sensors, t_before_s)) return WorldStepResult::kFailed;
       apply_hand_force();
     }
-    if (!call_mujoco(step == 0 || hand_ ? mj_step2 : mj_step, t_before_s)) return WorldStepResult::kFailed;
+    if (!call_mujoco(step == 0 || hand_ ? step2_without_sensors : step_without_sensors, t_before_s)) {
+      return WorldStepResult::kFailed;
+    }
     wall_.update_after_step(data_.get(), index_.wall_mocap, tool_wall_penetration_m());
   }
   // Sensors and kinematics at t_k+1 as the next sample will read them; its collisions too.
