@@ -20,6 +20,7 @@ const sim::Rgb kF2Rgb{0.85f, 0.1f, 0.1f};
 const sim::Rgb kDvRgb{0.1f, 0.6f, 0.1f};
 const sim::Rgb kZoneVelocityRgb{0.6f, 0.2f, 0.7f};
 const sim::Rgb kBetaRgb{0.2f, 0.2f, 0.2f};
+const sim::Rgb kBetarotRgb{0.f, 0.65f, 0.75f};
 const sim::Rgba kSafetyZoneRgba{0.2f, 0.6f, 1.f, 0.15f};
 const sim::Rgba kForceArrowRgba{1.f, 0.5f, 0.f, 1.f};
 const sim::Rgba kZoneOutlineRgba{0.2f, 0.6f, 1.f, 0.8f};
@@ -108,6 +109,17 @@ int controlled_axis(const Scenario& scenario) {
   return axes.front();
 }
 
+int twisted_axis(const Scenario& scenario) {
+  const std::vector<int> axes = {0, 1, 2};
+  for (const ScaledForceProfile* profile : {&scenario.operator_F1, &scenario.disturbance_F2}) {
+    Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+    for (const ForcePoint& point : profile->points) peak = peak.cwiseMax((profile->scale * point.torque_Nmm).cwiseAbs());
+    const int axis = largest_component(axes, peak);
+    if (peak[axis] > 0.0) return axis;
+  }
+  return controlled_axis(scenario);
+}
+
 double FrameClock::frame_time_s(long frame) const { return from_s + frame / (fps * slowmo); }
 
 long FrameClock::frame_count() const {
@@ -140,22 +152,34 @@ std::string branch_label(double branch_code) {
 
 ReviewFrameComposer::ReviewFrameComposer(const Scenario& scenario, int strip_panels, double plot_window_s,
                                          double plot_from_s)
-    : scenario_(scenario), axis_(controlled_axis(scenario)) {
+    : scenario_(scenario),
+      axis_(controlled_axis(scenario)),
+      twist_axis_(twisted_axis(scenario)),
+      rotational_(scenario.controller.rotational.has_value()) {
   const std::string a = kAxisNames[axis_];
+  const std::string r = kAxisNames[twist_axis_];
+  // The expect bounds on a signal as levels; a magnitude follows `series` (empty: every series).
+  const auto levels_of = [&scenario](const std::string& signal, const std::string& series) {
+    std::vector<sim::PlotLevel> levels = expect_levels(scenario.expect, signal);
+    for (sim::PlotLevel& level : levels) level.series = series;
+    return levels;
+  };
   std::vector<sim::PlotPanel> panels = {
-      {"force " + a, "N", {{"F1", kF1Rgb, {}, {}}, {"F2", kF2Rgb, {}, {}}}, {}},
+      {"force " + a, "N", {{"F1", kF1Rgb, {}, {}}, {"F2", kF2Rgb, {}, {}}}, levels_of("F2", "F2")},
       {"velocity " + a, "mm/s", {{"dv", kDvRgb, {}, {}}, {"v zone", kZoneVelocityRgb, {}, {}}}, {}},
-      {"beta " + a, "", {{"", kBetaRgb, {}, {}}}, {}}};
-  panels[0].levels = expect_levels(scenario.expect, "F2");
-  panels[2].levels = expect_levels(scenario.expect, "beta");
+      {"beta " + a, "", {{"", kBetaRgb, {}, {}}}, levels_of("beta", "")}};
+  if (rotational_) {
+    // A twist's review: the torques take the velocity's place, betarot joins beta.
+    panels[1] = {"torque " + r, "N*mm", {{"T1", kF1Rgb, {}, {}}, {"T2", kF2Rgb, {}, {}}}, levels_of("T2", "T2")};
+    panels[2] = {"beta " + a + ", betarot " + r, "", {{"beta", kBetaRgb, {}, {}}, {"betarot", kBetarotRgb, {}, {}}},
+                 levels_of("beta", "beta")};
+    for (const sim::PlotLevel& level : levels_of("betarot", "betarot")) panels[2].levels.push_back(level);
+  }
   // A strip's title line has room for one name: the colour says the rest (README).
   for (sim::PlotPanel& panel : panels) {
-    for (std::size_t i = 0; i < panel.levels.size(); ++i) {
-      panel.levels[i].name = i == 0 ? "expect" : "";
-      panel.levels[i].series = panel.series.front().name == "F1" ? "F2" : "";
-    }
+    for (std::size_t i = 0; i < panel.levels.size(); ++i) panel.levels[i].name = i == 0 ? "expect" : "";
   }
-  panels.resize(std::clamp(strip_panels, 0, kMaxStripPanels));
+  panels.resize(std::min(panels.size(), static_cast<std::size_t>(std::clamp(strip_panels, 0, kMaxStripPanels))));
   overlay_.plots = std::move(panels);
   overlay_.plot_window_s = plot_window_s;
   overlay_.plot_from_s = plot_from_s;
@@ -164,9 +188,12 @@ ReviewFrameComposer::ReviewFrameComposer(const Scenario& scenario, int strip_pan
 void ReviewFrameComposer::add_sample(const LogSample& sample) {
   const controller::LeadThroughOutput& out = sample.output;
   // Per panel, per series: the order of the panels and series made in the constructor.
-  const double values[3][2] = {{sample.input.F1_tcp_N[axis_], sample.input.F2_tcp_N[axis_]},
-                               {out.controller.dv_mm_s[axis_], out.zone.dv_tcp_mm_s[axis_]},
-                               {out.controller.beta[axis_], 0.0}};
+  using Pair = std::array<double, 2>;
+  const std::array<Pair, 3> values = {
+      Pair{sample.input.F1_tcp_N[axis_], sample.input.F2_tcp_N[axis_]},
+      rotational_ ? Pair{sample.input.T1_tcp_Nmm[twist_axis_], sample.input.T2_tcp_Nmm[twist_axis_]}
+                  : Pair{out.controller.dv_mm_s[axis_], out.zone.dv_tcp_mm_s[axis_]},
+      Pair{out.controller.beta[axis_], out.rotational.beta[twist_axis_]}};
   for (std::size_t panel = 0; panel < overlay_.plots.size(); ++panel) {
     std::vector<sim::PlotSeries>& series = overlay_.plots[panel].series;
     for (std::size_t s = 0; s < series.size(); ++s) {

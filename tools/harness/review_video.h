@@ -26,6 +26,11 @@ namespace ltsim::tools {
 // F2 disturbance; else the first. Ties go to the earlier axis.
 int controlled_axis(const Scenario& scenario);
 
+// The TCP axis of rotation a rotating run's strips show (controller.rotational): the largest
+// |torque| in the operator's F1 profile, then in the F2 disturbance; without torques,
+// controlled_axis(). Ties go to the earlier axis.
+int twisted_axis(const Scenario& scenario);
+
 // Frame n plays at video time tau = n / fps and shows simulated time from + tau / slowmo; frames
 // run while that time is before `to`. A frame is rendered at the first control sample at or
 // after its time, so with slowmo > 1 / (fps * Ts) several frames show the same sample.
@@ -43,7 +48,8 @@ struct FrameClock {
   long frames_due_by(double t_s) const;
 };
 
-// Strip-plot panels (force, velocity, beta, in that order of priority) that fit a frame: each
+// Strip-plot panels (force, velocity, beta, in that order of priority; a rotating run's force,
+// torque, and beta with betarot) that fit a frame: each
 // needs kTextLinesPerStripPanel text lines of height (title, tick labels and padding take about
 // 4.5 of them), and the plot column (sim::kPlotColumnFraction of the width) needs
 // kCharactersPerStripColumn digits of width (7 for the value labels, 3 of padding, and two time
@@ -66,7 +72,7 @@ class ReviewFrameComposer {
  public:
   // plot_window_s: the strip plots' time span, whose axis starts no earlier than plot_from_s
   // (the video's first time); strip_panels: how many of them (0..3). The scenario's expect
-  // bounds on F2 and beta are drawn as lines on the force and beta panels.
+  // bounds on F2 and beta (and T2 and betarot) are drawn as lines on their panels.
   ReviewFrameComposer(const Scenario& scenario, int strip_panels, double plot_window_s, double plot_from_s = 0.0);
 
   // Records one sample into the strip plots and the peak |F2|.
@@ -75,11 +81,14 @@ class ReviewFrameComposer {
   const sim::FrameOverlay& overlay(const sim::World& world);
 
   int axis() const { return axis_; }
+  const std::vector<sim::PlotPanel>& plots() const { return overlay_.plots; }  // the strips so far
   double t_s() const { return overlay_.t_s; }  // of the last sample added
 
  private:
   const Scenario& scenario_;
   int axis_;
+  int twist_axis_;
+  bool rotational_;
   sim::FrameOverlay overlay_;
   LogSample last_sample_;
 };

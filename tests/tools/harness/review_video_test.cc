@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iterator>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,19 @@ TEST(BranchLabel, NamesTheControllersBranch) {
 // A zone of planes is drawn as its outline around the zone centre, not as the cube's box: the
 // single plane z <= 50 mm, cut to the box 1.5·50 mm around the centre, is the square of side
 // 150 mm at 50 mm above the TCP's start.
+// Runs the scenario with `composer` taking every sample; `check` sees each sample's overlay.
+RunResult run_composing(const Scenario& scenario, ReviewFrameComposer* composer,
+                        const std::function<void(const sim::World&, const LogSample&, const sim::FrameOverlay&)>& check) {
+  const auto scenes = load_scenes({scenario});
+  RunOptions options;
+  options.keep_log = false;
+  options.on_sample = [&](const sim::World& world, const LogSample& sample) {
+    composer->add_sample(sample);
+    check(world, sample, composer->overlay(world));
+  };
+  return run_scenario(scenario, scenes.begin()->second.get(), options);
+}
+
 TEST(ReviewFrameComposer, AZoneOfPlanesIsItsOutline) {
   const Scenario scenario = scenario_from(R"(name: planes
 duration: 0.02
@@ -178,17 +192,13 @@ safety_zone: {planes: [{point_mm: [0, 0, 50], normal: [0, 0, 1]}]}
 // The overlay at every sample of a real crash, against what the sample and the world say.
 TEST(ReviewFrameComposer, OverlayFollowsTheRun) {
   const Scenario scenario = scenario_from(kCrashYaml);
-  const auto scenes = load_scenes({scenario});
   ReviewFrameComposer composer(scenario, 3, 0.5);
   std::size_t samples = 0;
   double peak_F2_N = 0.0;
   int arrows = 0;
   Eigen::Vector3d zone_centre_m = Eigen::Vector3d::Constant(NAN);
-  RunOptions options;
-  options.keep_log = false;
-  options.on_sample = [&](const sim::World& world, const LogSample& sample) {
-    composer.add_sample(sample);
-    const sim::FrameOverlay& overlay = composer.overlay(world);
+  const RunResult result = run_composing(scenario, &composer, [&](const sim::World& world, const LogSample& sample,
+                                                                  const sim::FrameOverlay& overlay) {
     ++samples;
     peak_F2_N = std::max(peak_F2_N, sample.input.F2_tcp_N.norm());
     EXPECT_EQ(overlay.t_s, sample.t_s);
@@ -221,8 +231,7 @@ TEST(ReviewFrameComposer, OverlayFollowsTheRun) {
     ASSERT_EQ(overlay.body_colours.size(), 1u);
     EXPECT_EQ(overlay.body_colours[0].body_id, world.index().wall_body);
     EXPECT_EQ(overlay.body_colours[0].rgba, sim::wall_preset_spec(sim::WallPreset::kStiff500).rgba);
-  };
-  const RunResult result = run_scenario(scenario, scenes.begin()->second.get(), options);
+  });
   ASSERT_FALSE(result.failed) << result.failure_reason;
   EXPECT_EQ(samples, 151u);  // 0.6 s / 4 ms + 1
   EXPECT_GT(arrows, 0);      // the crash happened
@@ -232,22 +241,89 @@ TEST(ReviewFrameComposer, OverlayFollowsTheRun) {
 TEST(ReviewFrameComposer, WithoutWallTheWallIsHiddenAndFewerPanelsKeepTheFirst) {
   Scenario scenario = scenario_from(kCrashYaml);
   scenario.wall.reset();
-  const auto scenes = load_scenes({scenario});
   ReviewFrameComposer composer(scenario, 1, 0.5);
   bool checked = false;
-  RunOptions options;
-  options.keep_log = false;
-  options.on_sample = [&](const sim::World& world, const LogSample& sample) {
-    composer.add_sample(sample);
-    const sim::FrameOverlay& overlay = composer.overlay(world);
+  run_composing(scenario, &composer, [&](const sim::World&, const LogSample&, const sim::FrameOverlay& overlay) {
     ASSERT_EQ(overlay.plots.size(), 1u);
     EXPECT_EQ(overlay.plots[0].title, "force z");
     EXPECT_EQ(overlay.body_colours.at(0).rgba[3], 0.f);
     EXPECT_FALSE(overlay.contact_force);
     checked = true;
-  };
-  run_scenario(scenario, scenes.begin()->second.get(), options);
+  });
   EXPECT_TRUE(checked);
+}
+
+// A rotating run (controller.rotational) twisting the tool about y into a wall's edge, with bounds
+// on T2 and betarot: its strips show the torques and betarot.
+const char kTwistYaml[] = R"(name: twist
+duration: 0.4
+controller: {type: fmod, rotational: {}}
+wall: {preset: stiff500, distance_mm: 11, direction: [1, 0, 0]}
+safety_zone: {ctrldir: [0, 1, 0]}
+operator:
+  F1: [{t: 0.05, force: [0, 4, 0], torque_Nmm: [0, -600, 0]}]
+expect:
+  peak_T2_Nmm: {max: 6344}
+  max_betarot: {min: 0.5}
+  max_beta: {max: 1}
+)";
+
+TEST(TwistedAxis, TheOperatorsLargestTorqueThenTheDisturbancesThenTheControlledAxis) {
+  Scenario scenario = scenario_from(kTwistYaml);
+  EXPECT_EQ(twisted_axis(scenario), 1);
+  scenario.operator_F1.points = {};
+  scenario.disturbance_F2.points = {ForcePoint{}};
+  scenario.disturbance_F2.points[0].torque_Nmm = {30, 0, -40};
+  EXPECT_EQ(twisted_axis(scenario), 2);
+  scenario.disturbance_F2.points = {};
+  EXPECT_EQ(twisted_axis(scenario), controlled_axis(scenario));
+  EXPECT_EQ(twisted_axis(scenario), 1);  // ctrldir y
+}
+
+TEST(ReviewFrameComposer, ARotatingRunShowsForceTorqueAndBothBetas) {
+  const Scenario scenario = scenario_from(kTwistYaml);
+  ReviewFrameComposer composer(scenario, 3, 0.5);
+  std::size_t samples = 0;
+  double max_betarot = 0.0;
+  const RunResult result = run_composing(scenario, &composer, [&](const sim::World&, const LogSample& sample,
+                                                                  const sim::FrameOverlay& overlay) {
+    ++samples;
+    ASSERT_EQ(overlay.plots.size(), 3u);
+    // The force along the controlled y, the torques about the twist's y, beta and betarot.
+    EXPECT_EQ(overlay.plots[0].title, "force y");
+    EXPECT_EQ(overlay.plots[1].title, "torque y");
+    EXPECT_EQ(overlay.plots[1].unit, "N*mm");
+    EXPECT_EQ(overlay.plots[2].title, "beta y, betarot y");
+    EXPECT_EQ(overlay.plots[0].series[1].value.back(), sample.input.F2_tcp_N.y());
+    EXPECT_EQ(overlay.plots[1].series[0].value.back(), sample.input.T1_tcp_Nmm.y());
+    EXPECT_EQ(overlay.plots[1].series[1].value.back(), sample.input.T2_tcp_Nmm.y());
+    EXPECT_EQ(overlay.plots[2].series[0].value.back(), sample.output.controller.beta.y());
+    EXPECT_EQ(overlay.plots[2].series[1].value.back(), sample.output.rotational.beta.y());
+    for (const sim::PlotPanel& panel : overlay.plots) EXPECT_EQ(panel.series[1].t_s.size(), samples);
+    max_betarot = std::max(max_betarot, sample.output.rotational.beta.y());
+  });
+  ASSERT_FALSE(result.failed) << result.failure_reason;
+  EXPECT_GT(max_betarot, 0.0);  // the torques were in play
+  // Each bound on its signal's panel, following its series; the first of a panel's named.
+  const std::vector<sim::PlotPanel>& plots = composer.plots();
+  ASSERT_EQ(plots[1].levels.size(), 1u);
+  EXPECT_EQ(plots[1].levels[0].value, 6344.0);
+  EXPECT_EQ(plots[1].levels[0].series, "T2");
+  EXPECT_EQ(plots[1].levels[0].name, "expect");
+  ASSERT_EQ(plots[2].levels.size(), 2u);
+  EXPECT_EQ(plots[2].levels[0].series, "beta");
+  EXPECT_EQ(plots[2].levels[0].value, 1.0);
+  EXPECT_EQ(plots[2].levels[1].series, "betarot");
+  EXPECT_EQ(plots[2].levels[1].value, 0.5);
+  EXPECT_EQ(plots[2].levels[1].name, "");
+}
+
+TEST(ReviewFrameComposer, FewerPanelsForARotatingRunKeepForceThenTorque) {
+  const Scenario scenario = scenario_from(kTwistYaml);
+  const ReviewFrameComposer composer(scenario, 2, 0.5);
+  ASSERT_EQ(composer.plots().size(), 2u);
+  EXPECT_EQ(composer.plots()[0].title, "force y");
+  EXPECT_EQ(composer.plots()[1].title, "torque y");
 }
 
 ReviewVideoSettings frames_into(const fs::path& folder) {
