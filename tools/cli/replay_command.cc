@@ -17,6 +17,9 @@ void add_replay_command(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"fmod", "impedance", "contact_frame_fmod"}));
   command->add_option("--params", options->params_file,
                       "YAML mapping of parameter names to values (default: the thesis values)");
+  command->add_option("--rotational-params", options->rotational_params_file,
+                      "YAML mapping of controller.rotational's parameters, for an input with torques "
+                      "(default: the rotational defaults)");
   command->add_option("--input", options->input_file,
                       "CSV t,f_switch,F1x,F1y,F1z,F2x,F2y,F2z[,px,py,pz]; with the TCP position the whole loop")
       ->required();

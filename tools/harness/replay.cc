@@ -45,9 +45,9 @@ bool parse_number(std::string_view text, double* value) {
   return error == std::errc() || error == std::errc::result_out_of_range;
 }
 
+// `params` (its Ts already set) with the file's values, validated.
 template <class Params>
-Params load_parameters(const std::string& params_yaml, const std::string& file) {
-  Params params;
+Params load_parameters(const std::string& params_yaml, const std::string& file, Params params = {}) {
   const YAML::Node mapping = parse_one_yaml_document(params_yaml, file);
   read_parameters(file, mapping, "", &params);
   const std::string problem = params.validate();
@@ -407,14 +407,21 @@ std::string format_replay_csv(const std::vector<ReplayRow>& rows,
   return text;
 }
 
-controller::LeadThrough make_replay_loop(ReplayController made, bool rotational) {
+controller::LeadThrough make_replay_loop(ReplayController made,
+                                         const std::optional<controller::RotationalFmodParams>& rotational) {
   controller::LeadThroughParams params;
   params.Ts = made.Ts;
-  if (rotational) {
-    params.rotational = controller::RotationalFmodParams{};
-    params.rotational->Ts = made.Ts;
-  }
+  params.rotational = rotational;
   return controller::LeadThrough(std::move(made.controller), params);
+}
+
+// The rotational controller's parameters at the controller's Ts: the defaults, or the flat mapping
+// of controller.rotational's keys in rotational_params_file.
+controller::RotationalFmodParams load_rotational_params(const std::string& rotational_params_file, double Ts) {
+  controller::RotationalFmodParams params;
+  params.Ts = Ts;
+  if (rotational_params_file.empty()) return params;
+  return load_parameters(read_input_file(rotational_params_file, kMaxYamlFileBytes), rotational_params_file, params);
 }
 
 std::optional<InputError> run_loop_replay(controller::LeadThrough& loop, const std::vector<ReplayRow>& rows,
@@ -464,7 +471,14 @@ int replay(const ReplayOptions& options, std::ostream& errors) {
         parse_replay_csv(read_input_file(options.input_file, kMaxCsvFileBytes), options.input_file, made.Ts);
     std::string text;
     std::optional<InputError> failure;
-    const bool rotational = rows.front().T1_tcp_Nmm.has_value();
+    std::optional<controller::RotationalFmodParams> rotational;
+    if (rows.front().T1_tcp_Nmm) {
+      rotational = load_rotational_params(options.rotational_params_file, made.Ts);
+    } else if (!options.rotational_params_file.empty()) {
+      throw InputErrorException({options.input_file, 1, 1, "",
+                                 "--rotational-params needs the torque columns " + joined(replay_torque_columns()) +
+                                     " (rotational lead-through); the header has none"});
+    }
     if (rows.front().p_base_tcp_mm) {
       controller::LeadThrough loop = make_replay_loop(std::move(made), rotational);
       std::vector<controller::LeadThroughOutput> outputs;
@@ -475,9 +489,7 @@ int replay(const ReplayOptions& options, std::ostream& errors) {
       std::vector<controller::RotationalOutput> rotational_outputs;
       failure = run_replay(*made.controller, rows, options.input_file, &outputs);
       if (!failure && rotational) {
-        controller::RotationalFmodParams params;
-        params.Ts = made.Ts;
-        controller::RotationalFmod rotational_controller(params);
+        controller::RotationalFmod rotational_controller(*rotational);
         failure = run_rotational_replay(rotational_controller, rows, options.input_file, &rotational_outputs);
       }
       if (!failure) text = format_replay_csv(rows, outputs, rotational_outputs);

@@ -100,8 +100,9 @@ std::string format_replay_csv(const std::vector<ReplayRow>& rows,
 
 // The loop a replay of rows with positions runs: the controller inside a LeadThrough with the
 // controller's Ts and the other parameters at their defaults; with `rotational`, the rotational
-// controller at its defaults too.
-controller::LeadThrough make_replay_loop(ReplayController made, bool rotational = false);
+// controller with those parameters (their Ts the controller's).
+controller::LeadThrough make_replay_loop(ReplayController made,
+                                         const std::optional<controller::RotationalFmodParams>& rotational = {});
 // Steps the loop once per row (rows with positions) into *outputs; the error names the row where
 // the loop gave anything but kOk (the outputs up to then are kept).
 std::optional<InputError> run_loop_replay(controller::LeadThrough& loop, const std::vector<ReplayRow>& rows,
@@ -114,6 +115,9 @@ std::string format_loop_replay_csv(const std::vector<ReplayRow>& rows,
 struct ReplayOptions {
   std::string controller = "fmod";
   std::string params_file;  // empty: the controller's defaults
+  // With the input's torque columns: controller.rotational's keys as a flat mapping (empty: the
+  // rotational controller's defaults); without them, an error.
+  std::string rotational_params_file;
   std::string input_file;
   std::string output_file;
 };

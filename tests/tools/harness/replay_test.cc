@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -385,7 +386,8 @@ struct CommandResult {
 };
 
 CommandResult run_replay_command(const TemporaryFolder& folder, const std::string& controller,
-                                 const std::string& input_text, const std::string& params_text) {
+                                 const std::string& input_text, const std::string& params_text,
+                                 const std::string& rotational_params_text = "") {
   const fs::path input = folder.path() / "in.csv";
   const fs::path output = folder.path() / "out.csv";
   fs::remove(output);
@@ -395,6 +397,10 @@ CommandResult run_replay_command(const TemporaryFolder& folder, const std::strin
   if (!params_text.empty()) {
     write_text(folder.path() / "p.yaml", params_text);
     arguments += " --params " + (folder.path() / "p.yaml").string();
+  }
+  if (!rotational_params_text.empty()) {
+    write_text(folder.path() / "r.yaml", rotational_params_text);
+    arguments += " --rotational-params " + (folder.path() / "r.yaml").string();
   }
   return {run_ltsim(arguments), fs::exists(output)};
 }
@@ -577,8 +583,8 @@ TEST(ReplayCommand, PositionsReplayTheWholeLoop) {
 // Torque columns turn rotational lead-through on: T1z = 500 N·mm held for 1 s (10 time constants
 // J/D = 0.1 s) turns at T1 / D = 0.5 rad/s, in the controller-only replay and in the loop's, whose
 // command is zero once f_switch is off (the orientation is held while backtracking).
-TEST(ReplayCommand, TorqueColumnsReplayTheRotationalController) {
-  TemporaryFolder folder("replay_rotational");
+// The twist replays: T1z = 500 N·mm for 1 s, f_switch off after it; without and with positions.
+std::array<std::string, 2> twist_inputs() {
   std::string text = "t,f_switch,F1x,F1y,F1z,F2x,F2y,F2z,T1x,T1y,T1z,T2x,T2y,T2z\n";
   std::string with_positions = "t,f_switch,F1x,F1y,F1z,F2x,F2y,F2z,px,py,pz,T1x,T1y,T1z,T2x,T2y,T2z\n";
   for (int k = 0; k <= 260; ++k) {
@@ -586,7 +592,14 @@ TEST(ReplayCommand, TorqueColumnsReplayTheRotationalController) {
     text += t + ",0,0,500,0,0,0\n";
     with_positions += t + ",10,20,30,0,0,500,0,0,0\n";
   }
-  for (const std::string& input : {text, with_positions}) {
+  return {text, with_positions};
+}
+
+TEST(ReplayCommand, TorqueColumnsReplayTheRotationalController) {
+  TemporaryFolder folder("replay_rotational");
+  const std::array<std::string, 2> inputs = twist_inputs();
+  const std::string& text = inputs[0];
+  for (const std::string& input : inputs) {
     const CommandResult result = run_replay_command(folder, "fmod", input, "");
     ASSERT_EQ(result.process.exit_code, kExitOk) << result.process.output;
     std::string header;
@@ -600,6 +613,39 @@ TEST(ReplayCommand, TorqueColumnsReplayTheRotationalController) {
     EXPECT_EQ(table[260][wz], 0.0);
     EXPECT_NE(header.find(",wx_rad_s,wy_rad_s,wz_rad_s,betarotx"), std::string::npos) << header;
   }
+}
+
+// --rotational-params sets controller.rotational's keys: twice the damping halves the steady turn
+// (T1 / D) in both replays; a bad key is the file's error, and without torque columns the option
+// is refused. Each failure exits 2 and writes nothing.
+TEST(ReplayCommand, RotationalParamsSetTheRotationalController) {
+  TemporaryFolder folder("replay_rotational_params");
+  const std::array<std::string, 2> inputs = twist_inputs();
+  for (const std::string& input : inputs) {
+    const CommandResult result = run_replay_command(folder, "fmod", input, "", "damping_Nmm_s_per_rad: 2000\n");
+    ASSERT_EQ(result.process.exit_code, kExitOk) << result.process.output;
+    std::string header;
+    const auto table = read_numbers(read_text(folder.path() / "out.csv"), &header);
+    const std::size_t columns = (input == inputs[0] ? replay_columns() : loop_replay_columns()).size();
+    EXPECT_NEAR(table[250][columns + 2], 500.0 / 2000.0, 1e-4);
+  }
+  const CommandResult misspelt = run_replay_command(folder, "fmod", inputs[0], "", "damping_Nmm_s: 2000\n");
+  EXPECT_EQ(misspelt.process.exit_code, kExitBadInput);
+  EXPECT_FALSE(misspelt.output_exists);
+  EXPECT_NE(misspelt.process.output.find("r.yaml:1:1: error: damping_Nmm_s"), std::string::npos)
+      << misspelt.process.output;
+  const CommandResult invalid = run_replay_command(folder, "fmod", inputs[0], "", "lever_mm: -1\n");
+  EXPECT_EQ(invalid.process.exit_code, kExitBadInput);
+  EXPECT_NE(invalid.process.output.find("r.yaml:1:"), std::string::npos) << invalid.process.output;
+  EXPECT_NE(invalid.process.output.find("lever_mm"), std::string::npos) << invalid.process.output;
+  std::string forces_only = "t,f_switch,F1x,F1y,F1z,F2x,F2y,F2z\n";
+  for (int k = 0; k < 10; ++k) forces_only += g17(k * kTs) + ",1,0,0,1,0,0,0\n";
+  const CommandResult without_torques = run_replay_command(folder, "fmod", forces_only, "", "lever_mm: 50\n");
+  EXPECT_EQ(without_torques.process.exit_code, kExitBadInput);
+  EXPECT_FALSE(without_torques.output_exists);
+  EXPECT_NE(without_torques.process.output.find("in.csv:1:1: error: --rotational-params needs the torque columns"),
+            std::string::npos)
+      << without_torques.process.output;
 }
 
 }  // namespace
