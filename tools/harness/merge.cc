@@ -111,10 +111,12 @@ std::string csv_record(const std::vector<std::string>& fields) {
   return out + "\n";
 }
 
+// One CSV record per row, not its fields: a merge holds every row of the sweep, and a field's
+// string costs more than its text (10^5 rows of 25 fields took 249 MB as fields).
 struct Row {
-  std::vector<std::string> fields;  // in the columns of its input
+  std::string record;  // csv_record of its fields, in the columns of its input
   std::size_t input = 0;
-  std::string where;  // FILE:LINE
+  int line = 0;
   std::string name;
 };
 
@@ -149,59 +151,61 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
                      "a shard of another batch than " + inputs.front().csv_path +
                          ": their batch.json files list other scenario files or variant counts"});
     }
-    CsvText csv;
-    try {
-      csv = parse_csv_text(read_input_file(input.csv_path, kMaxCsvFileBytes), input.csv_path);
-    } catch (const InputErrorException& e) {
-      return failed(e.error());
-    }
-    // Shards of one batch differ only in whether their runs' rotational figures are there; the
-    // merged table has them if any shard has, empty for the rows without, as ltsim batch writes.
-    if (header.empty()) {
-      header = csv.names;
-    } else if (csv.names != header) {
-      const bool header_rotates = without_rotational_figures(header).size() != header.size();
-      const bool input_rotates = without_rotational_figures(csv.names).size() != csv.names.size();
-      if (header_rotates == input_rotates ||
-          without_rotational_figures(csv.names) != without_rotational_figures(header)) {
-        return failed({input.csv_path, 1, 1, "", "header differs from " + inputs.front().csv_path + "'s"});
+    // The rows are read one at a time into records: a shard's parsed fields would cost ten times
+    // its text.
+    std::size_t name_column = 0, file_column = 0, index_column = 0;
+    const auto on_header = [&](const std::vector<std::string>& names) {
+      // Shards of one batch differ only in whether their runs' rotational figures are there; the
+      // merged table has them if any shard has, empty for the rows without, as ltsim batch writes.
+      if (header.empty()) {
+        header = names;
+      } else if (names != header) {
+        const bool header_rotates = without_rotational_figures(header).size() != header.size();
+        const bool input_rotates = without_rotational_figures(names).size() != names.size();
+        if (header_rotates == input_rotates || without_rotational_figures(names) != without_rotational_figures(header)) {
+          throw InputErrorException({input.csv_path, 1, 1, "", "header differs from " + inputs.front().csv_path + "'s"});
+        }
+        if (input_rotates) header = names;
       }
-      if (input_rotates) header = csv.names;
-    }
-    input_names.push_back(csv.names);
-    const auto column_of = [&csv](const char* name) {
-      return static_cast<std::size_t>(std::find(csv.names.begin(), csv.names.end(), name) - csv.names.begin());
+      input_names.push_back(names);
+      const auto column_of = [&names](const char* name) {
+        return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+      };
+      name_column = column_of("name");
+      file_column = column_of("scenario_file");
+      index_column = column_of("variant_index");
+      if (name_column == names.size() || file_column == names.size() || index_column == names.size()) {
+        throw InputErrorException({input.csv_path, 1, 1, "",
+                                   "no scenario_file and variant_index columns: not a results.csv of this ltsim version"});
+      }
     };
-    const std::size_t name_column = column_of("name");
-    const std::size_t file_column = column_of("scenario_file");
-    const std::size_t index_column = column_of("variant_index");
-    if (name_column == csv.names.size() || file_column == csv.names.size() || index_column == csv.names.size()) {
-      return failed({input.csv_path, 1, 1, "",
-                     "no scenario_file and variant_index columns: not a results.csv of this ltsim version"});
-    }
-    for (const CsvRow& row : csv.rows) {
+    const auto on_row = [&](const CsvRow& row) {
       const CsvField& file = row.fields[file_column];
       const CsvField& index_text = row.fields[index_column];
       const auto f = file_index.find(file.text);
       if (f == file_index.end()) {
-        return failed({input.csv_path, row.line, file.column, "scenario_file",
-                       "'" + file.text + "' is not a scenario file of the batch (batch.json)"});
+        throw InputErrorException({input.csv_path, row.line, file.column, "scenario_file",
+                                   "'" + file.text + "' is not a scenario file of the batch (batch.json)"});
       }
       std::size_t index = 0;
       const auto [end, error] =
           std::from_chars(index_text.text.data(), index_text.text.data() + index_text.text.size(), index);
       if (error != std::errc() || end != index_text.text.data() + index_text.text.size() ||
           index >= batch.files[f->second].variant_count) {
-        return failed({input.csv_path, row.line, index_text.column, "variant_index",
-                       "expected a variant index in 0.." +
-                           std::to_string(batch.files[f->second].variant_count - 1) + ", got '" + index_text.text +
-                           "'"});
+        throw InputErrorException({input.csv_path, row.line, index_text.column, "variant_index",
+                                   "expected a variant index in 0.." +
+                                       std::to_string(batch.files[f->second].variant_count - 1) + ", got '" +
+                                       index_text.text + "'"});
       }
       std::vector<std::string> fields;
       for (const CsvField& field : row.fields) fields.push_back(field.text);
-      rows[f->second][index].push_back({std::move(fields), input_names.size() - 1,
-                                        input.csv_path + ":" + std::to_string(row.line),
-                                        row.fields[name_column].text});
+      rows[f->second][index].push_back(
+          {csv_record(fields), input_names.size() - 1, row.line, row.fields[name_column].text});
+    };
+    try {
+      read_csv_rows(read_input_file(input.csv_path, kMaxCsvFileBytes), input.csv_path, on_header, on_row);
+    } catch (const InputErrorException& e) {
+      return failed(e.error());
     }
   }
   // Per input, the column of each merged column, or none (its field is empty).
@@ -213,12 +217,16 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
     }
   }
   const auto record_in_header = [&](const Row& row) {
-    std::vector<std::string> fields;
+    if (input_names[row.input] == header) return row.record;
+    const std::vector<CsvField> fields =
+        split_csv_line(std::string_view(row.record).substr(0, row.record.size() - 1), inputs[row.input].csv_path, row.line);
+    std::vector<std::string> merged;
     for (const std::size_t column : column_in_input[row.input]) {
-      fields.push_back(column < row.fields.size() ? row.fields[column] : std::string());
+      merged.push_back(column < fields.size() ? fields[column].text : std::string());
     }
-    return csv_record(fields);
+    return csv_record(merged);
   };
+  const auto where = [&inputs](const Row& row) { return inputs[row.input].csv_path + ":" + std::to_string(row.line); };
   MergeResult result;
   std::string out = csv_record(header);
   for (std::size_t f = 0; f < rows.size(); ++f) {
@@ -230,7 +238,7 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
         continue;
       }
       if (rows[f][v].size() > 1) {
-        if (duplicate.empty()) duplicate_example = rows[f][v][0].where + " and " + rows[f][v][1].where;
+        if (duplicate.empty()) duplicate_example = where(rows[f][v][0]) + " and " + where(rows[f][v][1]);
         duplicate.push_back(v);
       }
       out += record_in_header(rows[f][v].front());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <functional>
 #include <limits>
 #include <utility>
 
@@ -103,33 +104,43 @@ std::vector<CsvField> split_csv_line(std::string_view line, const std::string& f
   }
 }
 
-CsvText parse_csv_text(std::string_view text, const std::string& file) {
-  CsvText table;
+void read_csv_rows(std::string_view text, const std::string& file,
+                   const std::function<void(const std::vector<std::string>&)>& on_header,
+                   const std::function<void(const CsvRow&)>& on_row) {
+  std::vector<std::string> names;
   for (const CsvLine& csv_line : csv_lines(text)) {
     const std::string_view line = csv_line.text;
     const int line_number = csv_line.number;
     if (line_number == 1) {
       for (const CsvField& field : split_csv_line(line, file, 1)) {
         if (field.text.empty()) throw InputErrorException({file, 1, field.column, "", "empty column name"});
-        if (std::find(table.names.begin(), table.names.end(), field.text) != table.names.end()) {
+        if (std::find(names.begin(), names.end(), field.text) != names.end()) {
           throw InputErrorException({file, 1, field.column, field.text, "column appears twice"});
         }
-        table.names.push_back(field.text);
+        names.push_back(field.text);
       }
+      if (!names.empty()) on_header(names);
       continue;
     }
     if (csv_line.blank()) continue;
-    std::vector<CsvField> fields = split_csv_line(line, file, line_number);
-    if (fields.size() != table.names.size()) {
-      const int column = fields.size() < table.names.size() ? static_cast<int>(line.size()) + 1
-                                                            : fields[table.names.size()].column;
+    CsvRow row{line_number, split_csv_line(line, file, line_number)};
+    if (row.fields.size() != names.size()) {
+      const int column = row.fields.size() < names.size() ? static_cast<int>(line.size()) + 1
+                                                          : row.fields[names.size()].column;
       throw InputErrorException({file, line_number, column, "",
-                                 "expected " + std::to_string(table.names.size()) +
-                                     " fields as in the header, got " + std::to_string(fields.size())});
+                                 "expected " + std::to_string(names.size()) + " fields as in the header, got " +
+                                     std::to_string(row.fields.size())});
     }
-    table.rows.push_back({line_number, std::move(fields)});
+    on_row(row);
   }
-  if (table.names.empty()) throw InputErrorException({file, 1, 1, "", "no header row"});
+  if (names.empty()) throw InputErrorException({file, 1, 1, "", "no header row"});
+}
+
+CsvText parse_csv_text(std::string_view text, const std::string& file) {
+  CsvText table;
+  read_csv_rows(
+      text, file, [&table](const std::vector<std::string>& names) { table.names = names; },
+      [&table](const CsvRow& row) { table.rows.push_back(row); });
   return table;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "tools/scenario/yaml_errors.h"
 
@@ -67,6 +68,28 @@ TEST(CsvTableTest, BadHeaderIsRefused) {
   EXPECT_EQ(error_of("a,b,a\n"), "log.csv:1:5: error: a: column appears twice");
   EXPECT_EQ(error_of("a,,b\n"), "log.csv:1:3: error: empty column name");
   EXPECT_EQ(error_of(""), "log.csv:1:1: error: no header row");
+}
+
+// Row by row: the header first, then each row with its line (blank lines skipped); an error is
+// thrown where it is met, after the rows before it were handed on.
+TEST(ReadCsvRows, HandsOnTheHeaderThenEachRowAndStopsAtTheFirstError) {
+  std::vector<std::string> names;
+  std::vector<std::string> seen;
+  const auto on_header = [&names](const std::vector<std::string>& header) { names = header; };
+  const auto on_row = [&](const CsvRow& row) {
+    EXPECT_EQ(names, (std::vector<std::string>{"a", "b"}));  // the header came first
+    seen.push_back(std::to_string(row.line) + ":" + row.fields[0].text + "," + row.fields[1].text);
+  };
+  read_csv_rows("a,b\n1,2\n\n\"x,y\",3\n", "r.csv", on_header, on_row);
+  EXPECT_EQ(seen, (std::vector<std::string>{"2:1,2", "4:x,y,3"}));
+  seen.clear();
+  try {
+    read_csv_rows("a,b\n1,2\n3\n4,5\n", "r.csv", on_header, on_row);
+    ADD_FAILURE() << "no error";
+  } catch (const InputErrorException& e) {
+    EXPECT_STREQ(e.what(), "r.csv:3:2: error: expected 2 fields as in the header, got 1");
+  }
+  EXPECT_EQ(seen, (std::vector<std::string>{"2:1,2"}));
 }
 
 TEST(CsvTableTest, MissingFileIsNamed) {
