@@ -104,7 +104,6 @@ FreeCamera default_free_camera(const mjModel* model) {
 FrameRenderer::FrameRenderer(const mjModel* model, int width, int height,
                              const RenderQuality& quality)
     : model_(model),
-      textures_(quality.textures),
       scratch_data_(mj_makeData(model)),
       context_(model, width, height, font_scale_for_height(height), quality.multisamples) {
   mjv_defaultScene(&scene_);
@@ -113,7 +112,7 @@ FrameRenderer::FrameRenderer(const mjModel* model, int width, int height,
   scene_.flags[mjRND_REFLECTION] = quality.reflections ? 1 : 0;
   scene_.flags[mjRND_SKYBOX] = quality.skybox ? 1 : 0;
   mjv_defaultOption(&option_);
-  if (!textures_) {
+  if (!quality.textures) {
     for (int t = 0; t < model->ntex; ++t) texture_mean_rgb_.push_back(texture_mean_rgb(model, t));
   }
 }
@@ -198,7 +197,7 @@ void FrameRenderer::render(const mjData* data, const CameraView& camera_view,
   mj_copyData(scratch_data_.get(), model_, data);
   mjv_updateScene(model_, scratch_data_.get(), &option_, nullptr, &camera, mjCAT_ALL, &scene_);
   scene_.maxgeom += kOverlayGeoms;
-  if (!textures_) replace_textures();
+  replace_textures();
   add_overlay_geoms(overlay);
 
   const mjrRect frame = context_.viewport();

@@ -125,12 +125,12 @@ class FrameRenderer {
  private:
   void add_overlay_geoms(const FrameOverlay& overlay);
 
-  // Without textures: each textured geom's colour is multiplied by its texture's mean colour.
+  // Without textures: each textured geom's colour is multiplied by its texture's mean colour (with
+  // them there are no mean colours, and the geoms keep their textures).
   void replace_textures();
 
   const mjModel* model_;
-  bool textures_;
-  std::vector<std::array<float, 3>> texture_mean_rgb_;  // per texture of the model, without textures
+  std::vector<std::array<float, 3>> texture_mean_rgb_;  // per texture of the model; empty with textures
   // MuJoCo's scene update writes scratch into the mjData it is given: it gets this copy.
   DataPtr scratch_data_;
   OffscreenContext context_;
