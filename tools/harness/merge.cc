@@ -162,8 +162,10 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
       } else if (names != header) {
         const bool header_rotates = without_rotational_figures(header).size() != header.size();
         const bool input_rotates = without_rotational_figures(names).size() != names.size();
-        if (header_rotates == input_rotates || without_rotational_figures(names) != without_rotational_figures(header)) {
-          throw InputErrorException({input.csv_path, 1, 1, "", "header differs from " + inputs.front().csv_path + "'s"});
+        if (header_rotates == input_rotates ||
+            without_rotational_figures(names) != without_rotational_figures(header)) {
+          throw InputErrorException(
+              {input.csv_path, 1, 1, "", "header differs from " + inputs.front().csv_path + "'s"});
         }
         if (input_rotates) header = names;
       }
@@ -175,8 +177,8 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
       file_column = column_of("scenario_file");
       index_column = column_of("variant_index");
       if (name_column == names.size() || file_column == names.size() || index_column == names.size()) {
-        throw InputErrorException({input.csv_path, 1, 1, "",
-                                   "no scenario_file and variant_index columns: not a results.csv of this ltsim version"});
+        throw InputErrorException(
+            {input.csv_path, 1, 1, "", "no scenario_file and variant_index columns: not a results.csv of this ltsim version"});
       }
     };
     const auto on_row = [&](const CsvRow& row) {
@@ -218,8 +220,8 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
   }
   const auto record_in_header = [&](const Row& row) {
     if (input_names[row.input] == header) return row.record;
-    const std::vector<CsvField> fields =
-        split_csv_line(std::string_view(row.record).substr(0, row.record.size() - 1), inputs[row.input].csv_path, row.line);
+    const std::string_view record_without_line_end(row.record.data(), row.record.size() - 1);
+    const std::vector<CsvField> fields = split_csv_line(record_without_line_end, inputs[row.input].csv_path, row.line);
     std::vector<std::string> merged;
     for (const std::size_t column : column_in_input[row.input]) {
       merged.push_back(column < fields.size() ? fields[column].text : std::string());

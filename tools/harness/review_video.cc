@@ -41,9 +41,10 @@ int largest_component(const std::vector<int>& axes, const Eigen::Vector3d& magni
   return best;
 }
 
-Eigen::Vector3d peak_force(const ScaledForceProfile& profile) {
+// The largest |component| of a profile's forces (or, with &ForcePoint::torque_Nmm, torques).
+Eigen::Vector3d peak_of(const ScaledForceProfile& profile, Eigen::Vector3d ForcePoint::*value = &ForcePoint::force_N) {
   Eigen::Vector3d peak = Eigen::Vector3d::Zero();
-  for (const ForcePoint& point : profile.points) peak = peak.cwiseMax((profile.scale * point.force_N).cwiseAbs());
+  for (const ForcePoint& point : profile.points) peak = peak.cwiseMax((profile.scale * (point.*value)).cwiseAbs());
   return peak;
 }
 
@@ -102,7 +103,7 @@ int controlled_axis(const Scenario& scenario) {
   if (axes.empty()) axes = {0, 1, 2};
   const Eigen::Vector3d none = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& magnitude : {scenario.wall ? scenario.wall->direction_tcp.cwiseAbs() : none,
-                                           peak_force(scenario.operator_F1), peak_force(scenario.disturbance_F2)}) {
+                                           peak_of(scenario.operator_F1), peak_of(scenario.disturbance_F2)}) {
     const int axis = largest_component(axes, magnitude);
     if (magnitude[axis] > 0.0) return axis;
   }
@@ -112,8 +113,7 @@ int controlled_axis(const Scenario& scenario) {
 int twisted_axis(const Scenario& scenario) {
   const std::vector<int> axes = {0, 1, 2};
   for (const ScaledForceProfile* profile : {&scenario.operator_F1, &scenario.disturbance_F2}) {
-    Eigen::Vector3d peak = Eigen::Vector3d::Zero();
-    for (const ForcePoint& point : profile->points) peak = peak.cwiseMax((profile->scale * point.torque_Nmm).cwiseAbs());
+    const Eigen::Vector3d peak = peak_of(*profile, &ForcePoint::torque_Nmm);
     const int axis = largest_component(axes, peak);
     if (peak[axis] > 0.0) return axis;
   }
