@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace ltsim::sim {
 
@@ -17,20 +18,47 @@ std::filesystem::path temporary_path_beside(const std::filesystem::path& path) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  const std::filesystem::path temporary = temporary_path_beside(path);
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
+  AtomicFileWriter writer(path);
+  writer.write(bytes);
+  writer.commit();
+}
+
+AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path)
+    : path_(path), temporary_(temporary_path_beside(path)), file_(std::fopen(temporary_.c_str(), "wb")) {
+  if (file_ == nullptr) throw std::runtime_error(path_.string() + ": cannot write: " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (!committed_) discard();
+}
+
+void AtomicFileWriter::discard() {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ignored;
+  std::filesystem::remove(temporary_, ignored);
+}
+
+void AtomicFileWriter::fail(const std::string& reason) {
+  discard();
+  throw std::runtime_error(path_.string() + ": cannot write: " + reason);
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
+  if (file_ == nullptr) throw std::logic_error(path_.string() + ": written after commit or a failure");
   // The first failure's errno is the reason (ENOSPC, EFBIG, EIO, ...).
-  int failure = 0;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || std::fflush(file) != 0) failure = errno;
-  if (std::fclose(file) != 0 && failure == 0) failure = errno;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail(std::strerror(errno));
+}
+
+void AtomicFileWriter::commit() {
+  if (file_ == nullptr) throw std::logic_error(path_.string() + ": committed twice or after a failure");
+  if (std::fflush(file_) != 0) fail(std::strerror(errno));
+  std::FILE* const file = std::exchange(file_, nullptr);
+  if (std::fclose(file) != 0) fail(std::strerror(errno));
   std::error_code error;
-  if (failure == 0) std::filesystem::rename(temporary, path, error);
-  if (failure != 0 || error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw std::runtime_error(path.string() + ": cannot write: " + (error ? error.message() : std::strerror(failure)));
-  }
+  std::filesystem::rename(temporary_, path_, error);
+  if (error) fail(error.message());
+  committed_ = true;
 }
 
 }  // namespace ltsim::sim

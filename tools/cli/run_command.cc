@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/files/atomic_file.h"
 #include "sim/robot_model.h"
 #include "tools/harness/batch.h"
 #include "tools/harness/batch_review.h"
@@ -500,20 +501,24 @@ void add_merge_command(CLI::App& app, int* exit_code) {
       *exit_code = kExitBadInput;
       return;
     }
-    Loaded<std::string> lines;
-    if (!summaries->empty()) {
-      std::vector<std::string> jsonl_paths;
-      for (const std::string& input : *inputs) jsonl_paths.push_back((fs::path(input).parent_path() / "summaries.jsonl").string());
-      lines = merge_summary_lines(jsonl_paths, merged.names);
-      if (!lines.ok()) {
-        for (const InputError& error : lines.errors) std::cerr << error.format() << '\n';
-        std::cerr << "nothing written\n";
-        *exit_code = kExitBadInput;
-        return;
-      }
-    }
     try {
-      if (lines.value) write_file_atomically(*summaries, *lines.value);
+      if (!summaries->empty()) {
+        std::vector<std::string> jsonl_paths;
+        for (const std::string& input : *inputs) {
+          jsonl_paths.push_back((fs::path(input).parent_path() / "summaries.jsonl").string());
+        }
+        // Streamed: 10^6 variants' lines are about 3 GB. Uncommitted, the writer leaves nothing.
+        sim::AtomicFileWriter writer(*summaries);
+        const std::vector<InputError> line_errors =
+            merge_summary_lines(jsonl_paths, merged.names, [&writer](std::string_view line) { writer.write(line); });
+        if (!line_errors.empty()) {
+          for (const InputError& error : line_errors) std::cerr << error.format() << '\n';
+          std::cerr << "nothing written\n";
+          *exit_code = kExitBadInput;
+          return;
+        }
+        writer.commit();
+      }
       write_file_atomically(*output, *merged.csv);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
@@ -263,28 +265,55 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
   return result;
 }
 
-Loaded<std::string> merge_summary_lines(const std::vector<std::string>& jsonl_paths,
-                                        const std::vector<std::string>& names) {
-  std::map<std::string, std::string> lines;
-  for (const std::string& path : jsonl_paths) {
+std::vector<InputError> merge_summary_lines(const std::vector<std::string>& jsonl_paths,
+                                            const std::vector<std::string>& names,
+                                            const std::function<void(std::string_view)>& write) {
+  // Where each name's line is (file, offset, length), not the line: the lines of a large sweep
+  // (about 3 kB a variant) would not fit in memory. The first line of a name wins.
+  struct Place {
+    std::size_t file = 0;
+    std::size_t offset = 0;
+    std::size_t length = 0;
+  };
+  std::map<std::string, Place> places;
+  for (std::size_t f = 0; f < jsonl_paths.size(); ++f) {
     InputError error;
-    const std::optional<std::string> text = read_input_file(path, kMaxCsvFileBytes, &error);
+    const std::optional<std::string> text = read_input_file(jsonl_paths[f], kMaxCsvFileBytes, &error);
     if (!text) {
       error.message += " (ltsim batch --summaries-jsonl writes summaries.jsonl beside results.csv)";
-      return {std::nullopt, {error}};
+      return {error};
     }
-    lines.merge(summary_lines_by_name(*text));
+    for (std::size_t start = 0; start < text->size();) {
+      const std::size_t end = text->find('\n', start);
+      if (end == std::string::npos) break;  // a line without its end was not finished
+      const std::string name = summary_line_name(std::string_view(*text).substr(start, end + 1 - start));
+      if (!name.empty()) places.emplace(name, Place{f, start, end + 1 - start});
+      start = end + 1;
+    }
   }
-  std::string out;
+  // The files are read again line by line in the merged order; a few are kept open at a time.
+  constexpr std::size_t kMaxOpenFiles = 64;
+  std::map<std::size_t, std::ifstream> open_files;
+  std::string line;
   for (const std::string& name : names) {
-    const auto line = lines.find(name);
-    if (line == lines.end()) {
-      return {std::nullopt,
-              {{"merge", 0, 0, "", "no summaries.jsonl line for '" + name + "', which a results.csv has"}}};
+    const auto place = places.find(name);
+    if (place == places.end()) {
+      return {{"merge", 0, 0, "", "no summaries.jsonl line for '" + name + "', which a results.csv has"}};
     }
-    out += line->second;
+    const Place& at = place->second;
+    auto file = open_files.find(at.file);
+    if (file == open_files.end()) {
+      if (open_files.size() == kMaxOpenFiles) open_files.clear();
+      file = open_files.emplace(at.file, std::ifstream(jsonl_paths[at.file], std::ios::binary)).first;
+    }
+    line.resize(at.length);
+    file->second.seekg(static_cast<std::streamoff>(at.offset));
+    if (!file->second.read(line.data(), static_cast<std::streamsize>(at.length))) {
+      return {{jsonl_paths[at.file], 0, 0, "", "changed or became unreadable while it was merged"}};
+    }
+    write(line);
   }
-  return {std::move(out), {}};
+  return {};
 }
 
 }  // namespace ltsim::tools

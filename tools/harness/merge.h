@@ -6,8 +6,10 @@
 // (file order, then variant index), so the merged results.csv is the unsharded batch's.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tools/scenario/scenario.h"
@@ -53,9 +55,11 @@ struct MergeResult {
 MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_partial);
 
 // The shards' summaries.jsonl files (ltsim batch --summaries-jsonl) joined as their merged
-// results.csv rows are, `names` in order: one line per name, or an error for a file that cannot
-// be read and for the first name no file has.
-Loaded<std::string> merge_summary_lines(const std::vector<std::string>& jsonl_paths,
-                                        const std::vector<std::string>& names);
+// results.csv rows are, `names` in order: one line per name handed to `write` (the lines are read
+// again from the files, never held together), or the error for a file that cannot be read or for
+// the first name no file has, which stops the writing.
+std::vector<InputError> merge_summary_lines(const std::vector<std::string>& jsonl_paths,
+                                            const std::vector<std::string>& names,
+                                            const std::function<void(std::string_view)>& write);
 
 }  // namespace ltsim::tools

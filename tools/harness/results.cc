@@ -114,11 +114,11 @@ std::string summary_json_line(const RunResult& result) {
   return line + "\n";
 }
 
-std::string summary_line_name(const std::string& line) {
-  static const std::string kStart = "{\"name\": \"";
-  if (line.compare(0, kStart.size(), kStart) != 0) return "";
+std::string summary_line_name(std::string_view line) {
+  static constexpr std::string_view kStart = "{\"name\": \"";
+  if (line.substr(0, kStart.size()) != kStart) return "";
   const std::size_t end = line.find('"', kStart.size());
-  return end == std::string::npos ? "" : line.substr(kStart.size(), end - kStart.size());
+  return end == std::string_view::npos ? "" : std::string(line.substr(kStart.size(), end - kStart.size()));
 }
 
 std::map<std::string, std::string> summary_lines_by_name(const std::string& text) {

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/files/atomic_file.h"
@@ -31,7 +32,7 @@ std::string summary_json(const RunResult& result);
 std::string summary_json_line(const RunResult& result);
 // The name a summary_json_line starts with ({"name": "NAME", ...); names are folder-safe, so
 // never escaped), or "" when the line does not start so.
-std::string summary_line_name(const std::string& line);
+std::string summary_line_name(std::string_view line);
 // The lines of a summaries.jsonl text by their names; a line without its line end (never
 // finished) or without a name is left out.
 std::map<std::string, std::string> summary_lines_by_name(const std::string& text);

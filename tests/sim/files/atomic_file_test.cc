@@ -67,6 +67,38 @@ TEST_F(AtomicFileTest, AFailureNamesThePathAndTheReasonAndLeavesNothing) {
   EXPECT_EQ(entries(), std::vector<std::string>{"a_folder"});
 }
 
+TEST_F(AtomicFileTest, AWriterShowsTheFileOnlyWhenCommitted) {
+  {
+    AtomicFileWriter writer(folder_ / "out.txt");
+    writer.write("first ");
+    writer.write("second");
+    EXPECT_FALSE(fs::exists(folder_ / "out.txt"));  // only the temporary so far
+    EXPECT_EQ(entries().size(), 1u);
+    writer.commit();
+    EXPECT_THROW(writer.write("more"), std::logic_error);
+  }
+  EXPECT_EQ(read(folder_ / "out.txt"), "first second");
+  {
+    // Left uncommitted (an error on the way): the older file stays and no temporary is left.
+    AtomicFileWriter writer(folder_ / "out.txt");
+    writer.write("half");
+  }
+  EXPECT_EQ(read(folder_ / "out.txt"), "first second");
+  EXPECT_EQ(entries(), std::vector<std::string>{"out.txt"});
+  // Committed onto a folder: the rename fails, naming the path, and the temporary goes.
+  fs::create_directories(folder_ / "a_folder" / "inside");
+  AtomicFileWriter onto_folder(folder_ / "a_folder");
+  onto_folder.write("x");
+  try {
+    onto_folder.commit();
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((folder_ / "a_folder").string() + ": cannot write: ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(entries().size(), 2u);  // out.txt and a_folder
+  EXPECT_THROW(AtomicFileWriter(folder_ / "missing" / "out.txt"), std::runtime_error);
+}
+
 TEST(TemporaryPathBeside, IsPathDotTmpPidCounterUniqueAcrossThreads) {
   const std::regex scheme("/some/file\\.csv\\.tmp-" + std::to_string(::getpid()) + "-[0-9]+");
   std::set<std::string> names;

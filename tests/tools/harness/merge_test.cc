@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tests/support/ltsim_process.h"
@@ -221,6 +222,31 @@ TEST_F(MergeTest, BatchJsonOfAnotherShapeSaysWhatItExpects) {
   loaded = load_batch_json(path);
   ASSERT_EQ(loaded.errors.size(), 1u);
   EXPECT_EQ(loaded.errors[0].format(), path + ":1:1: error: shard: missing required key 'shard'");
+}
+
+// The lines are found by name in the shards' files and written in the merged order: the first
+// line of a name wins, a last line without its end is not a line, a name no file has stops the
+// writing with an error, and so does a file that cannot be read.
+TEST(MergeSummaryLines, WritesEachNamesFirstLineInTheMergedOrder) {
+  TemporaryFolder folder("merge_summary_lines");
+  const std::string a = (folder.path() / "a.jsonl").string();
+  const std::string b = (folder.path() / "b.jsonl").string();
+  write_text(a, "{\"name\": \"v0\", \"x\": 1}\n{\"name\": \"v2\", \"x\": 3}\n{\"name\": \"v0\", \"x\": 9}\n");
+  write_text(b, "{\"name\": \"v1\", \"x\": 2}\n{\"name\": \"v3\", \"x\": 4}");
+  std::string out;
+  const auto append = [&out](std::string_view line) { out += line; };
+  EXPECT_TRUE(merge_summary_lines({a, b}, {"v0", "v1", "v2"}, append).empty());
+  EXPECT_EQ(out, "{\"name\": \"v0\", \"x\": 1}\n{\"name\": \"v1\", \"x\": 2}\n{\"name\": \"v2\", \"x\": 3}\n");
+  out.clear();
+  const std::vector<InputError> missing = merge_summary_lines({a, b}, {"v2", "v3"}, append);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing[0].message, "no summaries.jsonl line for 'v3', which a results.csv has");
+  EXPECT_EQ(out, "{\"name\": \"v2\", \"x\": 3}\n");  // written before the error: the caller discards it
+  const std::vector<InputError> unreadable =
+      merge_summary_lines({a, (folder.path() / "none.jsonl").string()}, {"v0"}, append);
+  ASSERT_EQ(unreadable.size(), 1u);
+  EXPECT_EQ(unreadable[0].file, (folder.path() / "none.jsonl").string());
+  EXPECT_NE(unreadable[0].message.find("ltsim batch --summaries-jsonl writes summaries.jsonl"), std::string::npos);
 }
 
 }  // namespace
