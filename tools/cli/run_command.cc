@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -485,29 +486,36 @@ void add_merge_command(CLI::App& app, int* exit_code) {
         errors.insert(errors.end(), manifest.errors.begin(), manifest.errors.end());
       }
     }
-    MergeResult merged;
-    if (errors.empty()) {
-      merged = merge_results(shards, *allow_partial);
-      errors = merged.errors;
-    }
-    for (const InputError& gap : merged.gaps) {
-      std::cerr << gap.file << (*allow_partial ? ": warning: " : ": error: ") << gap.message << '\n';
-    }
-    if (!merged.csv) {
-      for (const InputError& error : errors) std::cerr << error.format() << '\n';
-      std::cerr << "nothing written";
-      if (errors.empty()) std::cerr << "; --allow-partial merges an incomplete or overlapping set";
-      std::cerr << '\n';
-      *exit_code = kExitBadInput;
-      return;
-    }
     try {
+      // Written as merged, shown only when complete: a sweep's merged table is not held whole.
+      std::optional<sim::AtomicFileWriter> csv_writer;
+      MergeResult merged;
+      if (errors.empty()) {
+        // Made at the first write, after merge_results has read and checked every input, so bad
+        // input is reported as such (exit 2) whatever the output.
+        merged = merge_results(shards, *allow_partial, [&csv_writer, &output](std::string_view text) {
+          if (!csv_writer) csv_writer.emplace(*output);
+          csv_writer->write(text);
+        });
+        errors = merged.errors;
+      }
+      for (const InputError& gap : merged.gaps) {
+        std::cerr << gap.file << (*allow_partial ? ": warning: " : ": error: ") << gap.message << '\n';
+      }
+      if (!errors.empty() || !merged.complete) {
+        for (const InputError& error : errors) std::cerr << error.format() << '\n';
+        std::cerr << "nothing written";
+        if (errors.empty()) std::cerr << "; --allow-partial merges an incomplete or overlapping set";
+        std::cerr << '\n';
+        *exit_code = kExitBadInput;
+        return;
+      }
       if (!summaries->empty()) {
         std::vector<std::string> jsonl_paths;
         for (const std::string& input : *inputs) {
           jsonl_paths.push_back((fs::path(input).parent_path() / "summaries.jsonl").string());
         }
-        // Streamed: 10^6 variants' lines are about 3 GB. Uncommitted, the writer leaves nothing.
+        // Streamed too: 10^6 variants' lines are about 3 GB.
         sim::AtomicFileWriter writer(*summaries);
         const std::vector<InputError> line_errors =
             merge_summary_lines(jsonl_paths, merged.names, [&writer](std::string_view line) { writer.write(line); });
@@ -519,7 +527,7 @@ void add_merge_command(CLI::App& app, int* exit_code) {
         }
         writer.commit();
       }
-      write_file_atomically(*output, *merged.csv);
+      csv_writer->commit();
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << '\n';
       *exit_code = kExitFailed;

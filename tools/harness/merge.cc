@@ -86,13 +86,19 @@ Loaded<BatchManifest> load_batch_json(const std::string& path) {
   return {std::move(manifest), {}};
 }
 
-std::string index_ranges(const std::vector<std::size_t>& sorted_indices) {
+std::string index_ranges(const std::vector<std::size_t>& sorted_indices, std::size_t max_ranges) {
   std::string out;
+  std::size_t ranges = 0;
   for (std::size_t i = 0; i < sorted_indices.size();) {
+    if (ranges == max_ranges) {
+      return out + ", ... (" + std::to_string(sorted_indices.size()) + " in all, from " +
+             std::to_string(sorted_indices.front()) + " to " + std::to_string(sorted_indices.back()) + ")";
+    }
     std::size_t j = i;
     while (j + 1 < sorted_indices.size() && sorted_indices[j + 1] == sorted_indices[j] + 1) ++j;
     out += (out.empty() ? "" : ", ") + std::to_string(sorted_indices[i]);
     if (j > i) out += "-" + std::to_string(sorted_indices[j]);
+    ++ranges;
     i = j + 1;
   }
   return out;
@@ -113,15 +119,6 @@ std::string csv_record(const std::vector<std::string>& fields) {
   return out + "\n";
 }
 
-// One CSV record per row, not its fields: a merge holds every row of the sweep, and a field's
-// string costs more than its text (10^5 rows of 25 fields took 249 MB as fields).
-struct Row {
-  std::string record;  // csv_record of its fields, in the columns of its input
-  std::size_t input = 0;
-  int line = 0;
-  std::string name;
-};
-
 // A header without the rotational figures, which a shard has only when one of its runs rotates.
 std::vector<std::string> without_rotational_figures(const std::vector<std::string>& names) {
   const std::vector<std::string> rotational = rotational_summary_figure_names();
@@ -134,28 +131,39 @@ std::vector<std::string> without_rotational_figures(const std::vector<std::strin
 
 }  // namespace
 
-MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_partial) {
-  const auto failed = [](InputError error) { return MergeResult{std::nullopt, {std::move(error)}, {}, {}}; };
+MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_partial,
+                          const std::function<void(std::string_view)>& write) {
+  MergeResult result;
+  const auto failed = [&result](InputError error) {
+    result.errors.push_back(std::move(error));
+    return result;
+  };
   if (inputs.empty()) return failed({"merge", 0, 0, "", "no results.csv files"});
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> input_names;
-  // rows[file][variant]: every row given for that variant, in input order.
-  std::vector<std::vector<std::vector<Row>>> rows;
   const BatchManifest& batch = inputs.front().manifest;
   std::map<std::string, std::size_t> file_index;
-  for (std::size_t f = 0; f < batch.files.size(); ++f) {
-    file_index.emplace(batch.files[f].scenario_file, f);
-    rows.emplace_back(batch.files[f].variant_count);
-  }
-  for (const MergeInput& input : inputs) {
+  for (std::size_t f = 0; f < batch.files.size(); ++f) file_index.emplace(batch.files[f].scenario_file, f);
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> input_names;
+  std::vector<std::size_t> name_columns;
+  // The shards' texts are held and each row is a place in them: parsed into fields, a sweep's rows
+  // would cost ten times their text.
+  std::vector<std::string> texts(inputs.size());
+  struct Entry {
+    std::size_t file = 0;
+    std::size_t variant = 0;
+    std::size_t input = 0;
+    int line = 0;
+    std::string_view record;
+  };
+  std::vector<Entry> entries;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const MergeInput& input = inputs[i];
     if (!same_files(input.manifest, batch)) {
       return failed({input.csv_path, 0, 0, "",
                      "a shard of another batch than " + inputs.front().csv_path +
                          ": their batch.json files list other scenario files or variant counts"});
     }
-    // The rows are read one at a time into records: a shard's parsed fields would cost ten times
-    // its text.
-    std::size_t name_column = 0, file_column = 0, index_column = 0;
+    std::size_t file_column = 0, index_column = 0;
     const auto on_header = [&](const std::vector<std::string>& names) {
       // Shards of one batch differ only in whether their runs' rotational figures are there; the
       // merged table has them if any shard has, empty for the rows without, as ltsim batch writes.
@@ -175,15 +183,15 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
       const auto column_of = [&names](const char* name) {
         return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
       };
-      name_column = column_of("name");
+      name_columns.push_back(column_of("name"));
       file_column = column_of("scenario_file");
       index_column = column_of("variant_index");
-      if (name_column == names.size() || file_column == names.size() || index_column == names.size()) {
+      if (name_columns.back() == names.size() || file_column == names.size() || index_column == names.size()) {
         throw InputErrorException(
             {input.csv_path, 1, 1, "", "no scenario_file and variant_index columns: not a results.csv of this ltsim version"});
       }
     };
-    const auto on_row = [&](const CsvRow& row) {
+    const auto on_row = [&](const CsvRow& row, std::string_view record) {
       const CsvField& file = row.fields[file_column];
       const CsvField& index_text = row.fields[index_column];
       const auto f = file_index.find(file.text);
@@ -201,17 +209,19 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
                                        std::to_string(batch.files[f->second].variant_count - 1) + ", got '" +
                                        index_text.text + "'"});
       }
-      std::vector<std::string> fields;
-      for (const CsvField& field : row.fields) fields.push_back(field.text);
-      rows[f->second][index].push_back(
-          {csv_record(fields), input_names.size() - 1, row.line, row.fields[name_column].text});
+      entries.push_back({f->second, index, i, row.line, record});
     };
     try {
-      read_csv_rows(read_input_file(input.csv_path, kMaxCsvFileBytes), input.csv_path, on_header, on_row);
+      texts[i] = read_input_file(input.csv_path, kMaxCsvFileBytes);
+      read_csv_rows(texts[i], input.csv_path, on_header, on_row);
     } catch (const InputErrorException& e) {
       return failed(e.error());
     }
   }
+  // Sweep order; among rows of one variant, input order (the first is kept).
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.file != b.file ? a.file < b.file : a.variant < b.variant;
+  });
   // Per input, the column of each merged column, or none (its field is empty).
   std::vector<std::vector<std::size_t>> column_in_input;
   for (const std::vector<std::string>& names : input_names) {
@@ -220,48 +230,51 @@ MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_part
       columns.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
     }
   }
-  const auto record_in_header = [&](const Row& row) {
-    if (input_names[row.input] == header) return row.record;
-    const std::string_view record_without_line_end(row.record.data(), row.record.size() - 1);
-    const std::vector<CsvField> fields = split_csv_line(record_without_line_end, inputs[row.input].csv_path, row.line);
+  const auto write_row = [&](const Entry& entry) {
+    const std::vector<CsvField> fields = split_csv_line(entry.record, inputs[entry.input].csv_path, entry.line);
     std::vector<std::string> merged;
-    for (const std::size_t column : column_in_input[row.input]) {
+    for (const std::size_t column : column_in_input[entry.input]) {
       merged.push_back(column < fields.size() ? fields[column].text : std::string());
     }
-    return csv_record(merged);
+    write(csv_record(merged));
+    result.names.push_back(fields[name_columns[entry.input]].text);
   };
-  const auto where = [&inputs](const Row& row) { return inputs[row.input].csv_path + ":" + std::to_string(row.line); };
-  MergeResult result;
-  std::string out = csv_record(header);
-  for (std::size_t f = 0; f < rows.size(); ++f) {
+  const auto where = [&inputs](const Entry& entry) {
+    return inputs[entry.input].csv_path + ":" + std::to_string(entry.line);
+  };
+  write(csv_record(header));
+  std::size_t next = 0;
+  for (std::size_t f = 0; f < batch.files.size(); ++f) {
     std::vector<std::size_t> missing, duplicate;
     std::string duplicate_example;
-    for (std::size_t v = 0; v < rows[f].size(); ++v) {
-      if (rows[f][v].empty()) {
+    for (std::size_t v = 0; v < batch.files[f].variant_count; ++v) {
+      if (next == entries.size() || entries[next].file != f || entries[next].variant != v) {
         missing.push_back(v);
         continue;
       }
-      if (rows[f][v].size() > 1) {
-        if (duplicate.empty()) duplicate_example = where(rows[f][v][0]) + " and " + where(rows[f][v][1]);
+      write_row(entries[next]);
+      std::size_t same = next + 1;
+      while (same < entries.size() && entries[same].file == f && entries[same].variant == v) ++same;
+      if (same > next + 1) {
+        if (duplicate.empty()) duplicate_example = where(entries[next]) + " and " + where(entries[next + 1]);
         duplicate.push_back(v);
       }
-      out += record_in_header(rows[f][v].front());
-      result.names.push_back(rows[f][v].front().name);
+      next = same;
     }
     const std::string& file = batch.files[f].scenario_file;
-    const std::string of = " of " + std::to_string(rows[f].size());
+    const std::string of = " of " + std::to_string(batch.files[f].variant_count);
     if (!missing.empty()) {
       result.gaps.push_back({file, 0, 0, "",
-                          "missing variant indices " + index_ranges(missing) + of +
-                              ": no shard has them (a shard not given, or not finished)"});
+                             "missing variant indices " + index_ranges(missing) + of +
+                                 ": no shard has them (a shard not given, or not finished)"});
     }
     if (!duplicate.empty()) {
       result.gaps.push_back({file, 0, 0, "",
-                          "duplicate variant indices " + index_ranges(duplicate) + of +
-                              ": more than one shard has them (e.g. " + duplicate_example + ")"});
+                             "duplicate variant indices " + index_ranges(duplicate) + of +
+                                 ": more than one shard has them (e.g. " + duplicate_example + ")"});
     }
   }
-  if (result.gaps.empty() || allow_partial) result.csv = std::move(out);
+  result.complete = result.gaps.empty() || allow_partial;
   return result;
 }
 

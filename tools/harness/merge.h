@@ -32,8 +32,11 @@ BatchManifest batch_manifest(const std::vector<Scenario>& scenarios, const std::
 std::string batch_json(const BatchManifest& manifest);
 Loaded<BatchManifest> load_batch_json(const std::string& path);
 
-// Sorted indices as ranges, "0-2, 5, 7-9".
-std::string index_ranges(const std::vector<std::size_t>& sorted_indices);
+// Sorted indices as ranges, "0-2, 5, 7-9"; after max_ranges of them the count and the span instead
+// of the rest, "0-2, 5, ... (9 in all, from 0 to 12)": a lost shard of a big sweep (every Nth
+// index) would otherwise be a message of megabytes.
+constexpr std::size_t kMaxListedRanges = 20;
+std::string index_ranges(const std::vector<std::size_t>& sorted_indices, std::size_t max_ranges = kMaxListedRanges);
 
 struct MergeInput {
   std::string csv_path;  // a shard's results.csv
@@ -41,18 +44,23 @@ struct MergeInput {
 };
 
 struct MergeResult {
-  std::optional<std::string> csv;  // the merged results.csv, when it may be written
   // Bad input: unreadable or malformed CSV or batch.json, shards of different batches or with
   // different headers, a row of no file or variant of the batch; each at its FILE:LINE:COL.
+  // Found before anything is written.
   std::vector<InputError> errors;
   // Missing and duplicate variants, one per scenario file and kind, naming the indices as ranges.
   std::vector<InputError> gaps;
   std::vector<std::string> names;  // the merged rows' names, in their order
+  // What went through `write` is the merged file: no errors, and no gaps unless allow_partial.
+  bool complete = false;
 };
 
-// The merged file is written when there are no errors, and no gaps unless `allow_partial` (then a
-// duplicate's first row is kept).
-MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_partial);
+// Writes the merged results.csv piece by piece through `write` (the rows are never held as
+// fields: only the shards' texts and a place per row), after every input was read and checked:
+// with errors, nothing. The caller keeps what was written only when the result is complete
+// (allow_partial: a duplicate's first row is kept, a missing variant has no row).
+MergeResult merge_results(const std::vector<MergeInput>& inputs, bool allow_partial,
+                          const std::function<void(std::string_view)>& write);
 
 // The shards' summaries.jsonl files (ltsim batch --summaries-jsonl) joined as their merged
 // results.csv rows are, `names` in order: one line per name handed to `write` (the lines are read

@@ -106,7 +106,7 @@ std::vector<CsvField> split_csv_line(std::string_view line, const std::string& f
 
 void read_csv_rows(std::string_view text, const std::string& file,
                    const std::function<void(const std::vector<std::string>&)>& on_header,
-                   const std::function<void(const CsvRow&)>& on_row) {
+                   const std::function<void(const CsvRow&, std::string_view record)>& on_row) {
   std::vector<std::string> names;
   for (const CsvLine& csv_line : csv_lines(text)) {
     const std::string_view line = csv_line.text;
@@ -131,7 +131,7 @@ void read_csv_rows(std::string_view text, const std::string& file,
                                  "expected " + std::to_string(names.size()) + " fields as in the header, got " +
                                      std::to_string(row.fields.size())});
     }
-    on_row(row);
+    on_row(row, line);
   }
   if (names.empty()) throw InputErrorException({file, 1, 1, "", "no header row"});
 }
@@ -140,7 +140,7 @@ CsvText parse_csv_text(std::string_view text, const std::string& file) {
   CsvText table;
   read_csv_rows(
       text, file, [&table](const std::vector<std::string>& names) { table.names = names; },
-      [&table](const CsvRow& row) { table.rows.push_back(row); });
+      [&table](const CsvRow& row, std::string_view) { table.rows.push_back(row); });
   return table;
 }
 

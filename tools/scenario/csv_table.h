@@ -48,11 +48,11 @@ struct CsvText {
 };
 CsvText parse_csv_text(std::string_view text, const std::string& file);
 // The same reading without holding the rows: on_header gets the checked names, then on_row each
-// row in turn (a file too large to hold as fields). Errors as parse_csv_text's, thrown as they
-// are met, so rows before one have been seen.
+// row in turn with its record's text in `text` (a file too large to hold as fields). Errors as
+// parse_csv_text's, thrown as they are met, so rows before one have been seen.
 void read_csv_rows(std::string_view text, const std::string& file,
                    const std::function<void(const std::vector<std::string>&)>& on_header,
-                   const std::function<void(const CsvRow&)>& on_row);
+                   const std::function<void(const CsvRow&, std::string_view record)>& on_row);
 
 class CsvTable {
  public:

@@ -24,6 +24,14 @@ TEST(IndexRanges, RunsOfConsecutiveIndicesBecomeRanges) {
   EXPECT_EQ(index_ranges({4}), "4");
   EXPECT_EQ(index_ranges({3, 4}), "3-4");
   EXPECT_EQ(index_ranges({}), "");
+  // Beyond max_ranges: how many and their span.
+  EXPECT_EQ(index_ranges({0, 1, 2, 5, 7, 8, 12}, 2), "0-2, 5, ... (7 in all, from 0 to 12)");
+  EXPECT_EQ(index_ranges({0, 1, 2, 5}, 2), "0-2, 5");
+  std::vector<std::size_t> every_other;
+  for (std::size_t i = 1; i < 20000; i += 2) every_other.push_back(i);
+  const std::string listed = index_ranges(every_other);
+  EXPECT_EQ(listed.rfind("1, 3, 5, ", 0), 0u) << listed;
+  EXPECT_NE(listed.find(", 39, ... (10000 in all, from 1 to 19999)"), std::string::npos) << listed;
 }
 
 // A batch of a.yaml, a 3 x 2 sweep, and b.yaml, a single scenario: 7 scenarios, as the sweep
@@ -87,10 +95,23 @@ class MergeTest : public ::testing::Test {
   TemporaryFolder folder_;
 };
 
+// merge_results with what it writes collected: the text when the merge is complete, else none.
+struct Merged {
+  MergeResult result;
+  std::optional<std::string> csv;
+};
+Merged merge(const std::vector<MergeInput>& inputs, bool allow_partial) {
+  Merged merged;
+  std::string text;
+  merged.result = merge_results(inputs, allow_partial, [&text](std::string_view piece) { text += piece; });
+  if (merged.result.complete) merged.csv = std::move(text);
+  return merged;
+}
+
 TEST_F(MergeTest, ShardsInAnyOrderGiveTheUnshardedFileByteForByte) {
-  const MergeResult merged = merge_results({shard(3, 3), shard(1, 3), shard(2, 3)}, false);
-  ASSERT_TRUE(merged.errors.empty()) << merged.errors.front().format();
-  EXPECT_TRUE(merged.gaps.empty());
+  const Merged merged = merge({shard(3, 3), shard(1, 3), shard(2, 3)}, false);
+  ASSERT_TRUE(merged.result.errors.empty()) << merged.result.errors.front().format();
+  EXPECT_TRUE(merged.result.gaps.empty());
   ASSERT_TRUE(merged.csv);
   EXPECT_EQ(*merged.csv, unsharded());
   // The quoted failure reason survived reading and writing.
@@ -101,8 +122,8 @@ TEST_F(MergeTest, ShardsInAnyOrderGiveTheUnshardedFileByteForByte) {
 // the merged one has them as ltsim batch writes them, empty in the other runs' rows.
 TEST_F(MergeTest, ShardsWithAndWithoutARotatingRunGiveTheUnshardedFileByteForByte) {
   rotating_ = 6;
-  const MergeResult merged = merge_results({shard(2, 3), shard(1, 3), shard(3, 3)}, false);
-  ASSERT_TRUE(merged.errors.empty()) << merged.errors.front().format();
+  const Merged merged = merge({shard(2, 3), shard(1, 3), shard(3, 3)}, false);
+  ASSERT_TRUE(merged.result.errors.empty()) << merged.result.errors.front().format();
   ASSERT_TRUE(merged.csv);
   EXPECT_NE(merged.csv->find(rotational_summary_figure_names().front()), std::string::npos);
   EXPECT_EQ(*merged.csv, unsharded());
@@ -115,23 +136,23 @@ TEST_F(MergeTest, HeadersThatDifferInMoreThanTheRotationalFiguresAreRefused) {
   std::string text = testing::read_text(other.csv_path);
   text.replace(text.find("peak_F2_N"), 9, "peak_F9_N");
   write_text(other.csv_path, text);
-  const MergeResult merged = merge_results({rotating, other, shard(3, 3)}, false);
-  ASSERT_FALSE(merged.errors.empty());
-  EXPECT_NE(merged.errors.front().format().find("header differs"), std::string::npos);
+  const Merged merged = merge({rotating, other, shard(3, 3)}, false);
+  ASSERT_FALSE(merged.result.errors.empty());
+  EXPECT_NE(merged.result.errors.front().format().find("header differs"), std::string::npos);
 }
 
 TEST_F(MergeTest, MissingShardIsRefusedNamingTheVariantsItHeld) {
   // Shard 3 of 3 holds the batch's scenarios 2 and 5 (index mod 3 = 2): a.yaml's variants 2 and 5.
-  const MergeResult merged = merge_results({shard(1, 3), shard(2, 3)}, false);
-  EXPECT_TRUE(merged.errors.empty());
+  const Merged merged = merge({shard(1, 3), shard(2, 3)}, false);
+  EXPECT_TRUE(merged.result.errors.empty());
   EXPECT_FALSE(merged.csv);
-  ASSERT_EQ(merged.gaps.size(), 1u);
-  EXPECT_EQ(merged.gaps[0].file, "a.yaml");
-  EXPECT_EQ(merged.gaps[0].message.rfind("missing variant indices 2, 5 of 6", 0), 0u) << merged.gaps[0].message;
+  ASSERT_EQ(merged.result.gaps.size(), 1u);
+  EXPECT_EQ(merged.result.gaps[0].file, "a.yaml");
+  EXPECT_EQ(merged.result.gaps[0].message.rfind("missing variant indices 2, 5 of 6", 0), 0u) << merged.result.gaps[0].message;
 
-  const MergeResult partial = merge_results({shard(1, 3), shard(2, 3)}, true);
+  const Merged partial = merge({shard(1, 3), shard(2, 3)}, true);
   ASSERT_TRUE(partial.csv);
-  EXPECT_EQ(partial.gaps.size(), 1u);  // still reported, as a warning
+  EXPECT_EQ(partial.result.gaps.size(), 1u);  // still reported, as a warning
   const std::string whole = unsharded();
   EXPECT_EQ(std::count(partial.csv->begin(), partial.csv->end(), '\n'),
             std::count(whole.begin(), whole.end(), '\n') - 2);
@@ -141,30 +162,30 @@ TEST_F(MergeTest, TheSameShardTwiceIsRefusedNamingTheDuplicates) {
   // Shard 1 of 2 holds scenarios 0, 2, 4, 6: a.yaml's 0, 2, 4 and b.yaml's only one. Shard 2 is
   // missing too: a.yaml's 1, 3, 5.
   const MergeInput first = shard(1, 2);
-  const MergeResult merged = merge_results({first, first}, false);
+  const Merged merged = merge({first, first}, false);
   EXPECT_FALSE(merged.csv);
-  ASSERT_EQ(merged.gaps.size(), 3u);
-  EXPECT_EQ(merged.gaps[0].message.rfind("missing variant indices 1, 3, 5 of 6", 0), 0u) << merged.gaps[0].message;
-  EXPECT_EQ(merged.gaps[1].message.rfind("duplicate variant indices 0, 2, 4 of 6", 0), 0u) << merged.gaps[1].message;
-  EXPECT_EQ(merged.gaps[2].file, "b.yaml");
-  EXPECT_EQ(merged.gaps[2].message.rfind("duplicate variant indices 0 of 1", 0), 0u) << merged.gaps[2].message;
+  ASSERT_EQ(merged.result.gaps.size(), 3u);
+  EXPECT_EQ(merged.result.gaps[0].message.rfind("missing variant indices 1, 3, 5 of 6", 0), 0u) << merged.result.gaps[0].message;
+  EXPECT_EQ(merged.result.gaps[1].message.rfind("duplicate variant indices 0, 2, 4 of 6", 0), 0u) << merged.result.gaps[1].message;
+  EXPECT_EQ(merged.result.gaps[2].file, "b.yaml");
+  EXPECT_EQ(merged.result.gaps[2].message.rfind("duplicate variant indices 0 of 1", 0), 0u) << merged.result.gaps[2].message;
 }
 
 TEST_F(MergeTest, ShardsOfDifferentBatchesAreRefused) {
   MergeInput other = shard(2, 2);
   other.manifest.files.back().variant_count = 2;
-  const MergeResult merged = merge_results({shard(1, 2), other}, false);
-  ASSERT_EQ(merged.errors.size(), 1u);
-  EXPECT_NE(merged.errors[0].format().find("a shard of another batch"), std::string::npos) << merged.errors[0].format();
+  const Merged merged = merge({shard(1, 2), other}, false);
+  ASSERT_EQ(merged.result.errors.size(), 1u);
+  EXPECT_NE(merged.result.errors[0].format().find("a shard of another batch"), std::string::npos) << merged.result.errors[0].format();
   EXPECT_FALSE(merged.csv);
 }
 
 TEST_F(MergeTest, RowOfAVariantTheBatchDoesNotHaveIsAnErrorAtItsField) {
   MergeInput input = shard(1, 1);
   write_text(input.csv_path, "name,status,scenario_file,variant_index\nx,ok,a.yaml,6\n");
-  const MergeResult merged = merge_results({input}, false);
-  ASSERT_EQ(merged.errors.size(), 1u);
-  EXPECT_EQ(merged.errors[0].format(),
+  const Merged merged = merge({input}, false);
+  ASSERT_EQ(merged.result.errors.size(), 1u);
+  EXPECT_EQ(merged.result.errors[0].format(),
             input.csv_path + ":2:13: error: variant_index: expected a variant index in 0..5, got '6'");
 }
 

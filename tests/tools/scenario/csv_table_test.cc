@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tools/scenario/yaml_errors.h"
@@ -76,12 +77,17 @@ TEST(ReadCsvRows, HandsOnTheHeaderThenEachRowAndStopsAtTheFirstError) {
   std::vector<std::string> names;
   std::vector<std::string> seen;
   const auto on_header = [&names](const std::vector<std::string>& header) { names = header; };
-  const auto on_row = [&](const CsvRow& row) {
+  std::vector<std::string> records;
+  const auto on_row = [&](const CsvRow& row, std::string_view record) {
     EXPECT_EQ(names, (std::vector<std::string>{"a", "b"}));  // the header came first
     seen.push_back(std::to_string(row.line) + ":" + row.fields[0].text + "," + row.fields[1].text);
+    records.emplace_back(record);
   };
-  read_csv_rows("a,b\n1,2\n\n\"x,y\",3\n", "r.csv", on_header, on_row);
-  EXPECT_EQ(seen, (std::vector<std::string>{"2:1,2", "4:x,y,3"}));
+  read_csv_rows("a,b\n1,2\n\n\"x,\ny\",3\r\n", "r.csv", on_header, on_row);
+  EXPECT_EQ(seen, (std::vector<std::string>{"2:1,2", "4:x,\ny,3"}));
+  // Each record's text as in the file, a quoted line end in it, without its own line end.
+  EXPECT_EQ(records, (std::vector<std::string>{"1,2", "\"x,\ny\",3"}));
+  records.clear();
   seen.clear();
   try {
     read_csv_rows("a,b\n1,2\n3\n4,5\n", "r.csv", on_header, on_row);
