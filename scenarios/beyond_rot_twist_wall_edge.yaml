@@ -29,8 +29,10 @@ expect:
   # reads the tool's own inertia when Fmod brakes the turn as the tool leaves the wall (stoprate:
   # w falls by 1 − 0.25 of it in a sample): I·(1 − stoprate)·dwmax / Ts, with the tool's
   # I = 0.4 kg·(140 mm)² + 0.5 kg·(70 mm)² + the shaft's own 0.5 kg·(120 mm)²/12 = 0.0109 kg·m²
-  # about the TCP, is 2040 N·mm, twice that for the arm's ringing as it stops (the forces' elastic
-  # overshoot, ch4_sim2): peak T2 <= 2264 + 4080 = 6344 N·mm.
+  # about the TCP, is 2040 N·mm, twice that for the arm's ringing as it stops: a load applied as a
+  # step peaks at 1 + exp(−ζπ/√(1 − ζ²)) times its static response, 1.73 at the elastic arm's
+  # damping ratio ζ = 0.1 (scenes/irb140.xml) and at most 2 (undamped), the bound taken here; the
+  # forces' elastic overshoot in ch4_sim2 is the same effect: peak T2 <= 2264 + 4080 = 6344 N·mm.
   peak_T2_Nmm: {max: 6344}
 sweep:
   # The impact phase: the wall moved over one control sample of the sphere's travel
