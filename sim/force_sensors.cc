@@ -89,26 +89,29 @@ Eigen::Vector3d SensorChannel::read(const Eigen::Vector3d& raw_tcp) {
   return reading;
 }
 
-void capture_sensor_offsets(const SensorReadings& raw, SensorChannel* F1, SensorChannel* F2) {
-  F1->capture_offset(raw.F1_tcp_N);
-  F2->capture_offset(raw.F2_tcp_N);
+SensorPipeline::SensorPipeline(const ForceSensorSettings& settings, bool torques)
+    : torques_(torques),
+      F1_(settings, kF1NoiseStream),
+      F2_(settings, kF2NoiseStream),
+      T1_(SensorChannel::torque_channel(settings, kT1NoiseStream)),
+      T2_(SensorChannel::torque_channel(settings, kT2NoiseStream)) {}
+
+void SensorPipeline::capture_offsets(const SensorReadings& raw) {
+  F1_.capture_offset(raw.F1_tcp_N);
+  F2_.capture_offset(raw.F2_tcp_N);
+  if (!torques_) return;
+  T1_.capture_offset(raw.T1_tcp_Nmm);
+  T2_.capture_offset(raw.T2_tcp_Nmm);
 }
 
-SensorReadings read_sensor_channels(const SensorReadings& raw, SensorChannel* F1, SensorChannel* F2) {
+SensorReadings SensorPipeline::read(const SensorReadings& raw) {
   SensorReadings readings;
-  readings.F1_tcp_N = F1->read(raw.F1_tcp_N);
-  readings.F2_tcp_N = F2->read(raw.F2_tcp_N);
+  readings.F1_tcp_N = F1_.read(raw.F1_tcp_N);
+  readings.F2_tcp_N = F2_.read(raw.F2_tcp_N);
+  if (!torques_) return readings;
+  readings.T1_tcp_Nmm = T1_.read(raw.T1_tcp_Nmm);
+  readings.T2_tcp_Nmm = T2_.read(raw.T2_tcp_Nmm);
   return readings;
-}
-
-void capture_torque_offsets(const SensorReadings& raw, SensorChannel* T1, SensorChannel* T2) {
-  T1->capture_offset(raw.T1_tcp_Nmm);
-  T2->capture_offset(raw.T2_tcp_Nmm);
-}
-
-void read_torque_channels(const SensorReadings& raw, SensorChannel* T1, SensorChannel* T2, SensorReadings* readings) {
-  readings->T1_tcp_Nmm = T1->read(raw.T1_tcp_Nmm);
-  readings->T2_tcp_Nmm = T2->read(raw.T2_tcp_Nmm);
 }
 
 }  // namespace ltsim::sim

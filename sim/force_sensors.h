@@ -100,12 +100,18 @@ class SensorChannel {
   Eigen::Vector3d offset_tcp_ = Eigen::Vector3d::Zero();
 };
 
-// The pipeline of both sensors, as every cell runs it on its raw readings: f_switch turning on
-// makes `raw` the zero of each channel; a read is each channel's read.
-void capture_sensor_offsets(const SensorReadings& raw, SensorChannel* F1, SensorChannel* F2);
-SensorReadings read_sensor_channels(const SensorReadings& raw, SensorChannel* F1, SensorChannel* F2);
-// The same for the torques of `raw`; the forces of *readings are kept.
-void capture_torque_offsets(const SensorReadings& raw, SensorChannel* T1, SensorChannel* T2);
-void read_torque_channels(const SensorReadings& raw, SensorChannel* T1, SensorChannel* T2, SensorReadings* readings);
+// The pipeline of both sensors, as every cell runs it on its raw readings: F1's and F2's force
+// channels and, with `torques`, T1's and T2's, each on its own noise stream. f_switch turning on
+// makes `raw` the zero of each channel; a read is each channel's read (torques zero without them).
+class SensorPipeline {
+ public:
+  SensorPipeline(const ForceSensorSettings& settings, bool torques);
+  void capture_offsets(const SensorReadings& raw);
+  SensorReadings read(const SensorReadings& raw);
+
+ private:
+  bool torques_;
+  SensorChannel F1_, F2_, T1_, T2_;
+};
 
 }  // namespace ltsim::sim

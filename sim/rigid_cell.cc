@@ -17,8 +17,7 @@ std::string RigidCellSettings::validate() const {
 RigidCell::RigidCell(const RigidCellSettings& settings, const ArmPose& start)
     : settings_(settings),
       start_(start),
-      F1_channel_(settings.sensors, kF1NoiseStream),
-      F2_channel_(settings.sensors, kF2NoiseStream),
+      sensors_(settings.sensors, /*torques=*/false),
       command_line_(settings.timing.delay_samples),
       tcp_position_world_mm_(start.tcp_position_world_mm) {
   if (const std::string error = settings.validate(); !error.empty()) {
@@ -75,9 +74,9 @@ void RigidCell::command_tcp_twist(const Eigen::Vector3d&, const Eigen::Vector3d&
   throw std::logic_error("the rigid cell holds the start orientation: no angular velocity command");
 }
 
-void RigidCell::capture_sensor_offsets() { sim::capture_sensor_offsets(raw_sensors(), &F1_channel_, &F2_channel_); }
+void RigidCell::capture_sensor_offsets() { sensors_.capture_offsets(raw_sensors()); }
 
-SensorReadings RigidCell::read_sensors() { return read_sensor_channels(raw_sensors(), &F1_channel_, &F2_channel_); }
+SensorReadings RigidCell::read_sensors() { return sensors_.read(raw_sensors()); }
 
 void RigidCell::command_tcp_velocity_mm_s(const Eigen::Vector3d& v_tcp_mm_s) {
   command_line_.push(TcpCommand{false, v_tcp_mm_s});

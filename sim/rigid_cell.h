@@ -84,8 +84,7 @@ class RigidCell : public RobotCell {
 
   RigidCellSettings settings_;
   ArmPose start_;
-  SensorChannel F1_channel_;
-  SensorChannel F2_channel_;
+  SensorPipeline sensors_;
   std::optional<WallModel> wall_;
   Eigen::Vector3d wall_normal_tcp_ = Eigen::Vector3d::Zero();  // unit, from the wall towards the robot
   CommandDelayLine command_line_;  // mm/s (TCP frame) or mm (world)

@@ -48,10 +48,7 @@ World::World(const mjModel* model, const WorldSettings& settings, const std::str
       scene_springs_(arm_springs(model_.get(), index_)),
       actuation_(settings.actuation, index_, model_.get()),
       servo_(settings.servo, index_),
-      F1_channel_(settings.sensors, kF1NoiseStream),
-      F2_channel_(settings.sensors, kF2NoiseStream),
-      T1_channel_(SensorChannel::torque_channel(settings.sensors, kT1NoiseStream)),
-      T2_channel_(SensorChannel::torque_channel(settings.sensors, kT2NoiseStream)) {
+      sensors_(settings.sensors, settings.rotational) {
   if (const std::string error = settings.validate(); !error.empty()) throw ModelError(label + ": " + error);
   if (settings.rotational && (index_.F1_torque_address < 0 || index_.F2_torque_address < 0)) {
     throw ModelError(label + ": rotational lead-through needs <torque> sensors 'F1_torque' at site 'ft_handle' and "
@@ -77,10 +74,7 @@ void World::reset(const std::array<double, kArmJointCount>& q0_rad) {
   mj_forward(model_.get(), data_.get());
   actuation_.reset(model_.get(), data_.get());
   servo_.reset();
-  F1_channel_ = SensorChannel(settings_.sensors, kF1NoiseStream);
-  F2_channel_ = SensorChannel(settings_.sensors, kF2NoiseStream);
-  T1_channel_ = SensorChannel::torque_channel(settings_.sensors, kT1NoiseStream);
-  T2_channel_ = SensorChannel::torque_channel(settings_.sensors, kT2NoiseStream);
+  sensors_ = SensorPipeline(settings_.sensors, settings_.rotational);
   command_line_ = CommandDelayLine(settings_.timing.delay_samples);
   handle_force_tcp_N_.setZero();
   tool_force_tcp_N_.setZero();
@@ -144,18 +138,9 @@ void World::grip_handle(const OperatorHand& hand) {
   hand_.emplace(hand, mm_from_m(Eigen::Vector3d(data_->xipos + 3 * index_.handle_body)), R_world_tcp());
 }
 
-void World::capture_sensor_offsets() {
-  const SensorReadings raw = raw_sensors();
-  sim::capture_sensor_offsets(raw, &F1_channel_, &F2_channel_);
-  if (settings_.rotational) capture_torque_offsets(raw, &T1_channel_, &T2_channel_);
-}
+void World::capture_sensor_offsets() { sensors_.capture_offsets(raw_sensors()); }
 
-SensorReadings World::read_sensors() {
-  const SensorReadings raw = raw_sensors();
-  SensorReadings readings = read_sensor_channels(raw, &F1_channel_, &F2_channel_);
-  if (settings_.rotational) read_torque_channels(raw, &T1_channel_, &T2_channel_, &readings);
-  return readings;
-}
+SensorReadings World::read_sensors() { return sensors_.read(raw_sensors()); }
 
 void World::command_tcp_velocity_mm_s(const Eigen::Vector3d& v_tcp_mm_s) {
   command_line_.push(TcpCommand{false, m_from_mm(v_tcp_mm_s)});

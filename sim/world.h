@@ -123,10 +123,7 @@ class World : public RobotCell {
   ArmSprings scene_springs_;  // as loaded: what arm_stiffness_N_per_mm scales
   TcpVelocityActuation actuation_;
   AxisServo servo_;
-  SensorChannel F1_channel_;
-  SensorChannel F2_channel_;
-  SensorChannel T1_channel_;
-  SensorChannel T2_channel_;
+  SensorPipeline sensors_;
   WallModel wall_;
   CommandDelayLine command_line_;  // m/s and rad/s (TCP frame) or m (world)
   Eigen::Vector3d handle_force_tcp_N_ = Eigen::Vector3d::Zero();
