@@ -296,13 +296,9 @@ std::vector<InputError> merge_summary_lines(const std::vector<std::string>& json
       error.message += " (ltsim batch --summaries-jsonl writes summaries.jsonl beside results.csv)";
       return {error};
     }
-    for (std::size_t start = 0; start < text->size();) {
-      const std::size_t end = text->find('\n', start);
-      if (end == std::string::npos) break;  // a line without its end was not finished
-      const std::string name = summary_line_name(std::string_view(*text).substr(start, end + 1 - start));
-      if (!name.empty()) places.emplace(name, Place{f, start, end + 1 - start});
-      start = end + 1;
-    }
+    for_each_summary_line(*text, [&](std::string name, std::size_t offset, std::size_t length) {
+      places.emplace(std::move(name), Place{f, offset, length});
+    });
   }
   // The files are read again line by line in the merged order; a few are kept open at a time.
   constexpr std::size_t kMaxOpenFiles = 64;

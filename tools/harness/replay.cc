@@ -61,6 +61,15 @@ ReplayController make(const std::string& params_yaml, const std::string& params_
   return {std::make_unique<Controller>(params), params.Ts};
 }
 
+// The rotational controller's parameters at the controller's Ts: the defaults, or the flat mapping
+// of controller.rotational's keys in rotational_params_file.
+controller::RotationalFmodParams load_rotational_params(const std::string& rotational_params_file, double Ts) {
+  controller::RotationalFmodParams params;
+  params.Ts = Ts;
+  if (rotational_params_file.empty()) return params;
+  return load_parameters(read_input_file(rotational_params_file, kMaxYamlFileBytes), rotational_params_file, params);
+}
+
 // Before any file is read, so a misspelt name is the error reported.
 void check_controller_name(const std::string& name) {
   if (name == "fmod" || name == "impedance" || name == "contact_frame_fmod") return;
@@ -413,15 +422,6 @@ controller::LeadThrough make_replay_loop(ReplayController made,
   params.Ts = made.Ts;
   params.rotational = rotational;
   return controller::LeadThrough(std::move(made.controller), params);
-}
-
-// The rotational controller's parameters at the controller's Ts: the defaults, or the flat mapping
-// of controller.rotational's keys in rotational_params_file.
-controller::RotationalFmodParams load_rotational_params(const std::string& rotational_params_file, double Ts) {
-  controller::RotationalFmodParams params;
-  params.Ts = Ts;
-  if (rotational_params_file.empty()) return params;
-  return load_parameters(read_input_file(rotational_params_file, kMaxYamlFileBytes), rotational_params_file, params);
 }
 
 std::optional<InputError> run_loop_replay(controller::LeadThrough& loop, const std::vector<ReplayRow>& rows,

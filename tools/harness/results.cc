@@ -121,16 +121,22 @@ std::string summary_line_name(std::string_view line) {
   return end == std::string_view::npos ? "" : std::string(line.substr(kStart.size(), end - kStart.size()));
 }
 
-std::map<std::string, std::string> summary_lines_by_name(const std::string& text) {
-  std::map<std::string, std::string> lines;
+void for_each_summary_line(std::string_view text,
+                           const std::function<void(std::string name, std::size_t offset, std::size_t length)>& on_line) {
   for (std::size_t start = 0; start < text.size();) {
     const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;
-    std::string line = text.substr(start, end + 1 - start);
-    std::string name = summary_line_name(line);
-    if (!name.empty()) lines.emplace(std::move(name), std::move(line));
+    if (end == std::string_view::npos) break;
+    std::string name = summary_line_name(text.substr(start, end + 1 - start));
+    if (!name.empty()) on_line(std::move(name), start, end + 1 - start);
     start = end + 1;
   }
+}
+
+std::map<std::string, std::string> summary_lines_by_name(const std::string& text) {
+  std::map<std::string, std::string> lines;
+  for_each_summary_line(text, [&](std::string name, std::size_t offset, std::size_t length) {
+    lines.emplace(std::move(name), text.substr(offset, length));
+  });
   return lines;
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,8 +34,12 @@ std::string summary_json_line(const RunResult& result);
 // The name a summary_json_line starts with ({"name": "NAME", ...); names are folder-safe, so
 // never escaped), or "" when the line does not start so.
 std::string summary_line_name(std::string_view line);
-// The lines of a summaries.jsonl text by their names; a line without its line end (never
-// finished) or without a name is left out.
+// Each line of a summaries.jsonl text with its run's name, in order: on_line(name, offset,
+// length), the line end included. A line without its line end (never finished) or without a name
+// is left out.
+void for_each_summary_line(std::string_view text,
+                           const std::function<void(std::string name, std::size_t offset, std::size_t length)>& on_line);
+// Those lines by their names (the first of a name).
 std::map<std::string, std::string> summary_lines_by_name(const std::string& text);
 
 // A summary.json read back: the result as results_csv and results_table need it (name, status,
