@@ -72,13 +72,8 @@ std::string summary_json(const RunResult& result) {
                                                   {"variant_index", std::to_string(result.variant_index)}},
                                                  "    "));
   // Figures in the documented order.
-  for (const std::string& figure : summary_figure_names()) {
+  for (const std::string& figure : run_figure_names(result.rotational)) {
     members.emplace_back(figure, number(result.figures.at(figure)));
-  }
-  if (result.rotational) {
-    for (const std::string& figure : rotational_summary_figure_names()) {
-      members.emplace_back(figure, number(result.figures.at(figure)));
-    }
   }
   std::string expect = "[";
   for (std::size_t i = 0; i < result.expectations.size(); ++i) {
@@ -153,17 +148,11 @@ std::optional<SummaryFile> parse_summary_json(const std::string& text) {
     const std::string status = root["status"].as<std::string>();
     r.failed = status == "failed";
     if (r.failed) r.failure_reason = root["failure_reason"].as<std::string>();
-    for (const std::string& figure : summary_figure_names()) {
-      if (!root[figure].IsDefined()) return std::nullopt;
-      r.figures[figure] = number_at(root[figure]);
-    }
     // A rotational run's figures: all of them or none.
     r.rotational = root[rotational_summary_figure_names().front()].IsDefined();
-    if (r.rotational) {
-      for (const std::string& figure : rotational_summary_figure_names()) {
-        if (!root[figure].IsDefined()) return std::nullopt;
-        r.figures[figure] = number_at(root[figure]);
-      }
+    for (const std::string& figure : run_figure_names(r.rotational)) {
+      if (!root[figure].IsDefined()) return std::nullopt;
+      r.figures[figure] = number_at(root[figure]);
     }
     for (const YAML::Node& e : root["expect"]) {
       ExpectResult expect;
@@ -221,11 +210,8 @@ std::string results_csv(const std::vector<RunResult>& results, const std::vector
   std::string out = "name,status,scenario_file,variant_index";
   for (const std::string& key : keys) out += "," + csv_field(key);
   // The rotational figures only when a run has them: a table without rotation is as it was.
-  std::vector<std::string> figures = summary_figure_names();
-  if (std::any_of(results.begin(), results.end(), [](const RunResult& r) { return r.rotational; })) {
-    const std::vector<std::string> rotational = rotational_summary_figure_names();
-    figures.insert(figures.end(), rotational.begin(), rotational.end());
-  }
+  const std::vector<std::string> figures = run_figure_names(
+      std::any_of(results.begin(), results.end(), [](const RunResult& r) { return r.rotational; }));
   for (const std::string& figure : figures) out += "," + figure;
   out += ",failure_reason\n";
   for (const RunResult& result : results) {

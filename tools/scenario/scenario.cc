@@ -88,6 +88,15 @@ std::map<std::string, double> rotational_summary_figure_map(const RotationalFigu
   return figure_map(rotational_summary_figures(), values);
 }
 
+std::vector<std::string> run_figure_names(bool rotational) {
+  std::vector<std::string> names = summary_figure_names();
+  if (rotational) {
+    const std::vector<std::string> rotation = rotational_summary_figure_names();
+    names.insert(names.end(), rotation.begin(), rotation.end());
+  }
+  return names;
+}
+
 namespace {
 
 // A profile's value at t_s and its slope (non-zero only on a ramp), for force and target points:

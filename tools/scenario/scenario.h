@@ -68,6 +68,9 @@ std::map<std::string, double> summary_figure_map(const SummaryFigureValues& valu
 const std::vector<RotationalFigure>& rotational_summary_figures();
 std::vector<std::string> rotational_summary_figure_names();
 std::map<std::string, double> rotational_summary_figure_map(const RotationalFigureValues& values);
+// The figures a run has, in the documented order: summary_figure_names(), then with rotation
+// (controller.rotational) rotational_summary_figure_names().
+std::vector<std::string> run_figure_names(bool rotational);
 
 // A piecewise force profile. A point holds its force from its t_s until the next point; a point
 // with `ramp` is instead reached linearly from the previous point's force (from zero at t = 0

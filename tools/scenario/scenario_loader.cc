@@ -543,9 +543,8 @@ void read_f_switch(YamlReader& r, const YamlField& f, std::optional<double> dura
 }
 
 void read_expect(YamlReader& r, const YAML::Node& node, bool rotational, std::vector<ExpectBound>* out) {
-  Names figures = summary_figure_names();
+  const Names figures = run_figure_names(true);
   const Names rotational_figures = rotational_summary_figure_names();
-  figures.insert(figures.end(), rotational_figures.begin(), rotational_figures.end());
   if (!r.mapping(node, "expect", &figures)) return;
   for (const auto& entry : node) {
     if (!entry.first.IsScalar()) continue;
